@@ -1,0 +1,23 @@
+# Each part is its own library; a folder joins the build by having a CMakeLists.txt.
+# Order matters only in that a library must be added before one that links it.
+set(STRALE_PARTS
+  math
+  geometry/curves
+  geometry/mesh
+  geometry/meshio
+  scene
+  sdl
+  image
+  shapes
+  accel
+  shading
+  render
+  app/strale
+  app/strale-curve
+  app/strale-mesh
+)
+foreach(part IN LISTS STRALE_PARTS)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()

@@ -1,0 +1,194 @@
+// The scene description: plain data produced by the SDL interpreter and consumed by the
+// renderer's creation step. It knows nothing of parsing or rendering. Every field has POV-Ray
+// 3.7's default value, so a default-constructed element means "as POV-Ray would do".
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "math/matrix.h"
+#include "math/vec.h"
+#include "scene/color.h"
+#include "scene/source_location.h"
+
+namespace strale::scene {
+
+using math::Transform;
+using math::Vec2;
+using math::Vec3;
+
+// ---------------------------------------------------------------- textures
+
+struct Pigment;
+using PigmentPtr = std::shared_ptr<const Pigment>;
+
+enum class PatternKind {
+  Solid,    // a plain colour
+  Checker,  // two entries
+  // Later issues add the other patterns (bozo, gradient, image_map, ...).
+};
+
+struct Pigment {
+  PatternKind pattern = PatternKind::Solid;
+  Color color{0, 0, 0};                 // for Solid
+  std::vector<PigmentPtr> entries;     // for list patterns such as checker
+  Transform transform;                 // pattern space -> object's texture space
+  SourceLocation where;
+};
+
+struct Finish {
+  Color ambient{0.1, 0.1, 0.1};  // POV-Ray 3.7 default ambient 0.1
+  Color emission{0, 0, 0};
+  double diffuse = 0.6;
+  double brilliance = 1.0;
+  double specular = 0.0;
+  double roughness = 0.05;
+  double phong = 0.0;
+  double phong_size = 40.0;
+  double metallic = 0.0;  // 0..1; "metallic" alone means 1
+  Color reflection_min{0, 0, 0};
+  Color reflection_max{0, 0, 0};
+  double reflection_falloff = 1.0;
+  bool reflection_fresnel = false;
+  double reflection_metallic = 0.0;
+  bool conserve_energy = false;
+  double crand = 0.0;
+  SourceLocation where;
+};
+
+struct Texture {
+  PigmentPtr pigment;  // null: POV-Ray's default (black)
+  std::shared_ptr<const Finish> finish;  // null: the default finish
+  Transform transform;
+  SourceLocation where;
+};
+using TexturePtr = std::shared_ptr<const Texture>;
+
+struct Interior {
+  double ior = 1.0;
+  double caustics = 0.0;
+  double fade_distance = 0.0;
+  double fade_power = 0.0;
+  Color fade_color{0, 0, 0};
+};
+
+// ---------------------------------------------------------------- shapes
+
+struct Sphere { Vec3 center; double radius = 1; };
+struct Plane { Vec3 normal{0, 1, 0}; double distance = 0; };
+struct Box { Vec3 corner1{-1, -1, -1}; Vec3 corner2{1, 1, 1}; };
+struct Cylinder { Vec3 base; Vec3 cap{0, 1, 0}; double radius = 1; bool open = false; };
+struct Cone {
+  Vec3 base; double base_radius = 1;
+  Vec3 cap{0, 1, 0}; double cap_radius = 0;
+  bool open = false;
+};
+struct Disc { Vec3 center; Vec3 normal{0, 1, 0}; double radius = 1; double hole_radius = 0; };
+struct Triangle { Vec3 a, b, c; };
+struct SmoothTriangle { Vec3 a, b, c; Vec3 na, nb, nc; };
+// POV-Ray's polygon: the points as written; each sub-polygon closes by repeating its first
+// point. All points lie in one plane; inside is decided by the even-odd rule over all loops.
+struct Polygon { std::vector<Vec3> points; };
+
+struct Object;
+using ObjectPtr = std::shared_ptr<const Object>;
+
+enum class CsgKind { Union, Merge, Intersection, Difference };
+struct Csg {
+  CsgKind kind = CsgKind::Union;
+  std::vector<ObjectPtr> children;
+};
+
+// A feature that the language accepts but no renderer draws yet: the creation step warns once
+// naming it and where it is used.
+struct Unsupported { std::string what; };
+
+using Shape = std::variant<Sphere, Plane, Box, Cylinder, Cone, Disc, Triangle, SmoothTriangle,
+                           Polygon, Csg, Unsupported>;
+
+struct Object {
+  Shape shape;
+  Transform transform;               // object space -> world, applied after the shape's own data
+  TexturePtr texture;                // null: inherit from the parent, else the default texture
+  std::shared_ptr<const Interior> interior;
+  bool inverse = false;
+  bool no_shadow = false;
+  bool no_reflection = false;
+  bool no_image = false;
+  bool hollow = false;
+  bool double_illuminate = false;
+  SourceLocation where;
+};
+
+// ---------------------------------------------------------------- lights, camera, settings
+
+enum class LightKind { Point, Spot, Cylinder, Parallel };
+
+struct Light {
+  LightKind kind = LightKind::Point;
+  Vec3 location;
+  Color color{1, 1, 1};
+  Vec3 point_at{0, 0, 1};
+  double radius = 30, falloff = 45, tightness = 0;  // spot and cylinder, degrees
+  bool shadowless = false;
+  double fade_distance = 0, fade_power = 0;
+  // area_light
+  bool area = false;
+  Vec3 axis1, axis2;
+  int size1 = 0, size2 = 0;
+  int adaptive = 0;
+  bool jitter = false, circular = false, orient = false;
+  bool media_interaction = true, media_attenuation = false;
+  SourceLocation where;
+};
+
+enum class CameraKind { Perspective, Orthographic, Fisheye, UltraWideAngle, Omnimax, Panoramic,
+                        Cylinder, Spherical };
+
+// The camera after all of POV-Ray's order-dependent rules (look_at, angle, sky, transforms) have
+// been applied: a primary ray through the normalised image point (u, v) in [-0.5, 0.5]^2 with v
+// upward has direction = direction + u * right + v * up (perspective) from location.
+struct Camera {
+  CameraKind kind = CameraKind::Perspective;
+  Vec3 location{0, 0, 0};
+  Vec3 direction{0, 0, 1};
+  Vec3 up{0, 1, 0};
+  Vec3 right{1.33, 0, 0};
+  double angle = 0;  // horizontal field of view in degrees when given; 0 when not
+  int cylinder_type = 0;
+  SourceLocation where;
+};
+
+struct GlobalSettings {
+  std::optional<double> assumed_gamma;  // unset: POV-Ray 3.7's default and its version rules
+  int max_trace_level = 5;
+  double adc_bailout = 1.0 / 255.0;
+  Color ambient_light{1, 1, 1};
+  Color irid_wavelength{0.25, 0.18, 0.14};
+  int number_of_waves = 10;
+  bool radiosity = false;  // details come with the radiosity issue
+  SourceLocation radiosity_where;
+};
+
+struct Stats {
+  // POV-Ray's parser statistics: top-level objects split by whether they are bounded.
+  int finite_objects = 0;
+  int infinite_objects = 0;
+  int light_sources = 0;
+};
+
+struct Scene {
+  Camera camera;
+  std::vector<ObjectPtr> objects;  // top-level objects, in source order
+  std::vector<Light> lights;       // all lights, with their transforms applied
+  Color background{0, 0, 0, 0, 0};
+  GlobalSettings settings;
+  double language_version = 3.7;
+  Stats stats;
+  std::vector<std::string> unsupported;  // "what at file:line:column", for render-time warnings
+};
+
+}  // namespace strale::scene
