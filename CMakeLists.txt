@@ -14,7 +14,8 @@ option(STRALE_BUILD_BENCH "Build the benchmarks" ON)
 
 # Every Strale target links this for one set of warnings.
 add_library(strale_options INTERFACE)
-target_compile_options(strale_options INTERFACE -Wall -Wextra -Wno-unused-parameter)
+# -Wno-restrict: GCC 12 reports false positives inside std::string concatenation (GCC PR 105651).
+target_compile_options(strale_options INTERFACE -Wall -Wextra -Wno-unused-parameter -Wno-restrict)
 target_include_directories(strale_options INTERFACE ${CMAKE_SOURCE_DIR}/src)
 
 # Where the shipped include files (colors.inc, ...) live in the source tree; the renderer also

@@ -1,0 +1,180 @@
+#include "image/image_io.h"
+
+#include <png.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csetjmp>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+namespace strale::image {
+namespace {
+
+// Serialises the image into the bytes of one row at a time; 16-bit samples are big-endian as
+// both PNG and PPM require.
+void pack_row(const Image& img, int y, int channels, int bits, std::vector<unsigned char>& row) {
+  const int max_value = bits == 16 ? 65535 : 255;
+  const int bytes = bits == 16 ? 2 : 1;
+  row.resize(size_t(img.width()) * channels * bytes);
+  unsigned char* out = row.data();
+  for (int x = 0; x < img.width(); ++x) {
+    const Rgba& p = img.at(x, y);
+    const float c[4] = {p.r, p.g, p.b, p.a};
+    for (int k = 0; k < channels; ++k) {
+      int v = quantize(c[k], max_value);
+      if (bytes == 2) {
+        *out++ = static_cast<unsigned char>(v >> 8);
+        *out++ = static_cast<unsigned char>(v & 0xff);
+      } else {
+        *out++ = static_cast<unsigned char>(v);
+      }
+    }
+  }
+}
+
+struct FileCloser {
+  void operator()(FILE* f) const {
+    if (f) std::fclose(f);
+  }
+};
+
+std::optional<std::string> write_png_stream(const Image& img, FILE* f, const WriteOptions& opt) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  if (!png) return "cannot initialise libpng";
+  png_infop info = png_create_info_struct(png);
+  if (!info) {
+    png_destroy_write_struct(&png, nullptr);
+    return "cannot initialise libpng";
+  }
+  std::vector<unsigned char> row;
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return "libpng failed while writing";
+  }
+  png_init_io(png, f);
+  const int channels = opt.alpha ? 4 : 3;
+  png_set_IHDR(png, info, img.width(), img.height(), opt.bits,
+               opt.alpha ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  for (int y = 0; y < img.height(); ++y) {
+    pack_row(img, y, channels, opt.bits, row);
+    png_write_row(png, row.data());
+  }
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return std::nullopt;
+}
+
+std::optional<std::string> write_ppm_stream(const Image& img, FILE* f, const WriteOptions& opt) {
+  const int bits = opt.bits == 16 ? 16 : 8;
+  std::fprintf(f, "P6\n%d %d\n%d\n", img.width(), img.height(), bits == 16 ? 65535 : 255);
+  std::vector<unsigned char> row;
+  for (int y = 0; y < img.height(); ++y) {
+    pack_row(img, y, 3, bits, row);
+    if (std::fwrite(row.data(), 1, row.size(), f) != row.size()) return "short write";
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> write_stream(const Image& img, FILE* f, const WriteOptions& opt) {
+  if (opt.bits != 8 && opt.bits != 16) return "bit depth must be 8 or 16";
+  return opt.format == FileFormat::Png ? write_png_stream(img, f, opt)
+                                       : write_ppm_stream(img, f, opt);
+}
+
+}  // namespace
+
+std::optional<std::string> write_image(const Image& img, const std::string& path,
+                                       const WriteOptions& opt) {
+  if (img.width() <= 0 || img.height() <= 0) return "image has no pixels";
+  if (path == "-") {
+    auto err = write_stream(img, stdout, opt);
+    std::fflush(stdout);
+    return err;
+  }
+  // A temporary name in the same folder, so the final rename is atomic.
+  std::string tmp = path + ".tmp" + std::to_string(::getpid());
+  {
+    std::unique_ptr<FILE, FileCloser> f(std::fopen(tmp.c_str(), "wb"));
+    if (!f) return "cannot write '" + path + "': " + std::strerror(errno);
+    auto err = write_stream(img, f.get(), opt);
+    if (!err && std::fflush(f.get()) != 0) err = std::string("write failed: ") + std::strerror(errno);
+    if (err) {
+      f.reset();
+      std::remove(tmp.c_str());
+      return "cannot write '" + path + "': " + *err;
+    }
+    if (std::fclose(f.release()) != 0) {
+      std::remove(tmp.c_str());
+      return "cannot write '" + path + "': " + std::strerror(errno);
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    return "cannot write '" + path + "': " + ec.message();
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> read_png(const std::string& path, Image& out) {
+  std::unique_ptr<FILE, FileCloser> f(std::fopen(path.c_str(), "rb"));
+  if (!f) return "cannot open '" + path + "': " + std::strerror(errno);
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  if (!png) return "cannot initialise libpng";
+  png_infop info = png_create_info_struct(png);
+  if (!info) {
+    png_destroy_read_struct(&png, nullptr, nullptr);
+    return "cannot initialise libpng";
+  }
+  std::vector<unsigned char> data;
+  std::vector<png_bytep> rows;
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    return "'" + path + "' is not a readable PNG file";
+  }
+  png_init_io(png, f.get());
+  png_read_info(png, info);
+  // Normalise every colour type to RGBA at the file's bit depth (8 or 16).
+  png_set_expand(png);
+  png_set_gray_to_rgb(png);
+  png_set_add_alpha(png, 0xffff, PNG_FILLER_AFTER);
+  png_set_palette_to_rgb(png);
+  if (png_get_bit_depth(png, info) == 16) png_set_swap(png);  // host-order 16-bit on little-endian
+  png_read_update_info(png, info);
+  const int w = int(png_get_image_width(png, info));
+  const int h = int(png_get_image_height(png, info));
+  const int depth = png_get_bit_depth(png, info);
+  const size_t stride = png_get_rowbytes(png, info);
+  data.resize(stride * h);
+  rows.resize(h);
+  for (int y = 0; y < h; ++y) rows[y] = data.data() + stride * y;
+  png_read_image(png, rows.data());
+  png_read_end(png, nullptr);
+  png_destroy_read_struct(&png, &info, nullptr);
+
+  out = Image(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      float c[4];
+      for (int k = 0; k < 4; ++k) {
+        if (depth == 16) {
+          uint16_t v;
+          std::memcpy(&v, rows[y] + (size_t(x) * 4 + k) * 2, 2);
+          c[k] = v / 65535.0f;
+        } else {
+          c[k] = rows[y][size_t(x) * 4 + k] / 255.0f;
+        }
+      }
+      out.at(x, y) = {c[0], c[1], c[2], c[3]};
+    }
+  return std::nullopt;
+}
+
+}  // namespace strale::image

@@ -1,0 +1,79 @@
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "image/image_io.h"
+
+using namespace strale::image;
+namespace fs = std::filesystem;
+
+static Image gradient(int w, int h) {
+  Image img(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      img.at(x, y) = {float(x) / (w - 1), float(y) / (h - 1), 0.25f, 1.0f - float(x) / (w - 1)};
+  return img;
+}
+
+TEST(ImageIo, PngRoundTripAt8And16Bits) {
+  fs::path dir = fs::temp_directory_path() / "strale_image_test";
+  fs::create_directories(dir);
+  Image img = gradient(37, 11);
+  for (int bits : {8, 16}) {
+    for (bool alpha : {false, true}) {
+      std::string path = (dir / ("g" + std::to_string(bits) + (alpha ? "a" : "") + ".png")).string();
+      ASSERT_FALSE(write_image(img, path, {FileFormat::Png, bits, alpha}));
+      Image back;
+      ASSERT_FALSE(read_png(path, back));
+      ASSERT_EQ(back.width(), 37);
+      ASSERT_EQ(back.height(), 11);
+      const float tol = 0.5f / ((1 << bits) - 1) + 1e-6f;
+      for (int y = 0; y < 11; ++y)
+        for (int x = 0; x < 37; ++x) {
+          EXPECT_NEAR(back.at(x, y).r, img.at(x, y).r, tol);
+          EXPECT_NEAR(back.at(x, y).g, img.at(x, y).g, tol);
+          EXPECT_NEAR(back.at(x, y).b, img.at(x, y).b, tol);
+          EXPECT_NEAR(back.at(x, y).a, alpha ? img.at(x, y).a : 1.0f, tol);
+        }
+    }
+  }
+  fs::remove_all(dir);
+}
+
+TEST(ImageIo, PpmHeaderAndBytes) {
+  fs::path path = fs::temp_directory_path() / "strale_image_test.ppm";
+  Image img(2, 1);
+  img.at(0, 0) = {1, 0, 0.5f, 1};
+  img.at(1, 0) = {-1, 2, 0, 1};  // out of range values clamp
+  ASSERT_FALSE(write_image(img, path.string(), {FileFormat::Ppm, 8, false}));
+  std::ifstream in(path, std::ios::binary);
+  std::string content((std::istreambuf_iterator<char>(in)), {});
+  ASSERT_EQ(content.substr(0, 11), "P6\n2 1\n255\n");
+  ASSERT_EQ(content.size(), 17u);
+  EXPECT_EQ((unsigned char)content[11], 255);
+  EXPECT_EQ((unsigned char)content[12], 0);
+  EXPECT_EQ((unsigned char)content[13], 128);
+  EXPECT_EQ((unsigned char)content[14], 0);
+  EXPECT_EQ((unsigned char)content[15], 255);
+  fs::remove(path);
+}
+
+TEST(ImageIo, FailedWriteLeavesNothing) {
+  Image img = gradient(4, 4);
+  auto err = write_image(img, "/nonexistent-dir/x.png", {});
+  ASSERT_TRUE(err);
+  EXPECT_NE(err->find("/nonexistent-dir/x.png"), std::string::npos);
+  EXPECT_FALSE(fs::exists("/nonexistent-dir/x.png"));
+}
+
+TEST(ImageIo, ReadRejectsNonPng) {
+  fs::path path = fs::temp_directory_path() / "strale_not_png.png";
+  std::ofstream(path) << "hello";
+  Image img;
+  auto err = read_png(path.string(), img);
+  ASSERT_TRUE(err);
+  EXPECT_NE(err->find("not a readable PNG"), std::string::npos);
+  fs::remove(path);
+}
