@@ -1,0 +1,174 @@
+// strale: renders a POV-Ray 3.7 scene from a POV-Ray command line.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+#include "app/strale/options.h"
+#include "app/strale/progress.h"
+#include "app/strale/statistics.h"
+#include "image/image_io.h"
+#include "render/render.h"
+#include "sdl/parse.h"
+
+namespace fs = std::filesystem;
+using namespace strale;
+
+namespace {
+
+// Strale's own include folder: installed beside the executable, or in the source tree.
+std::vector<std::string> own_include_dirs(const char* argv0) {
+  std::vector<std::string> dirs;
+  std::error_code ec;
+  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) exe = fs::absolute(argv0, ec);
+  fs::path installed = exe.parent_path().parent_path() / "share" / "strale" / "include";
+  if (fs::is_directory(installed, ec)) dirs.push_back(installed.string());
+#ifdef STRALE_SHARE_INCLUDE_DIR
+  if (fs::is_directory(STRALE_SHARE_INCLUDE_DIR, ec)) dirs.push_back(STRALE_SHARE_INCLUDE_DIR);
+#endif
+  return dirs;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+int run(int argc, char** argv) {
+  app::Options opt = app::parse_command_line(std::vector<std::string>(argv + 1, argv + argc));
+  if (opt.show_help) {
+    std::fputs(app::usage_text().c_str(), stdout);
+    return 0;
+  }
+  if (opt.show_version) {
+    std::puts("strale 0.1.0 (reads POV-Ray 3.7 scenes)");
+    return 0;
+  }
+  if (opt.input.empty()) {
+    std::fprintf(stderr, "strale: error: no scene file given (try: strale +IEx3.pov +W512 +H512)\n");
+    return 2;
+  }
+  if (!fs::exists(opt.input)) {
+    std::fprintf(stderr, "strale: error: cannot open scene file '%s'\n", opt.input.c_str());
+    return 1;
+  }
+  if (opt.display) {
+    std::fprintf(stderr, "strale: note: +D asks for a preview window; %s, so the image goes to the "
+                         "file only\n",
+                 std::getenv("DISPLAY") ? "Strale has no preview window yet"
+                                        : "there is no display (DISPLAY is not set)");
+  }
+  app::PixelRegion region = app::resolve_region(opt);
+  if (region.first_row >= region.end_row || region.first_col >= region.end_col) {
+    std::fprintf(stderr, "strale: error: the sub-region (+SR/+ER/+SC/+EC) contains no pixels\n");
+    return 2;
+  }
+
+  // The #debug stream goes to the console and/or a file (+GD<file>), as POV-Ray's does.
+  std::ofstream debug_file;
+  if (opt.debug_file) {
+    debug_file.open(*opt.debug_file);
+    if (!debug_file) {
+      std::fprintf(stderr, "strale: error: cannot write the debug file '%s'\n",
+                   opt.debug_file->c_str());
+      return 1;
+    }
+  }
+
+  sdl::ParseOptions popt;
+  popt.library_paths = opt.library_paths;
+  for (auto& d : own_include_dirs(argv[0])) popt.library_paths.push_back(d);
+  popt.debug_stream = [&](const std::string& text) {
+    if (opt.debug_to_console) std::fputs(text.c_str(), stderr);
+    if (debug_file.is_open()) debug_file << text << std::flush;
+  };
+  popt.warning_stream = [](const std::string& text) {
+    std::fprintf(stderr, "%s\n", text.c_str());
+  };
+  popt.clock = opt.clock;
+  popt.image_width = opt.width;
+  popt.image_height = opt.height;
+  popt.version = opt.version;
+
+  auto t_parse = std::chrono::steady_clock::now();
+  scene::Scene scene;
+  try {
+    scene = sdl::parse_file(opt.input, popt);
+  } catch (const sdl::ParseError& e) {
+    std::fflush(stderr);
+    std::fprintf(stderr, "%s\n", e.what());
+    return 1;
+  }
+  const double parse_seconds = seconds_since(t_parse);
+
+  std::FILE* stats_out = opt.parse_only ? stdout : stderr;
+  app::print_parser_statistics(stats_out, scene.stats, parse_seconds);
+  if (opt.parse_only) return 0;
+
+  render::RenderOptions ropt;
+  ropt.width = opt.width;
+  ropt.height = opt.height;
+  ropt.first_row = region.first_row;
+  ropt.end_row = region.end_row;
+  ropt.first_col = region.first_col;
+  ropt.end_col = region.end_col;
+  ropt.antialias = opt.antialias;
+  ropt.aa_threshold = opt.aa_threshold;
+  ropt.aa_method = opt.aa_method;
+  ropt.aa_depth = opt.aa_depth;
+  ropt.jitter = opt.jitter;
+  ropt.jitter_amount = opt.jitter_amount;
+  ropt.threads = opt.threads;
+  ropt.display_gamma = opt.display_gamma;
+  ropt.file_gamma = opt.file_gamma;
+  ropt.output_alpha = opt.output_alpha;
+  ropt.warning = [](const std::string& text) { std::fprintf(stderr, "%s\n", text.c_str()); };
+  app::Progress progress(stderr);
+  ropt.progress = [&](int done, int total) { progress.update(done, total); };
+
+  const int threads = opt.threads > 0 ? opt.threads
+                                      : int(std::max(1u, std::thread::hardware_concurrency()));
+  auto t_render = std::chrono::steady_clock::now();
+  render::RenderStats rstats;
+  image::Image img = render::render(scene, ropt, &rstats);
+  progress.finish();
+  const double render_seconds = seconds_since(t_render);
+  app::print_render_statistics(stderr, opt.width, opt.height, rstats, render_seconds, threads);
+
+  if (opt.output_to_file) {
+    std::string out = app::output_path(opt);
+    image::WriteOptions wopt;
+    wopt.format = opt.format == app::OutputFormat::Png ? image::FileFormat::Png
+                                                      : image::FileFormat::Ppm;
+    wopt.bits = opt.bits;
+    wopt.alpha = opt.output_alpha && opt.format == app::OutputFormat::Png;
+    if (auto err = image::write_image(img, out, wopt)) {
+      std::fprintf(stderr, "strale: error: %s\n", err->c_str());
+      return 1;
+    }
+    if (out != "-") std::fprintf(stderr, "Wrote %s\n", out.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const app::OptionError& e) {
+    std::fprintf(stderr, "strale: %s\n", e.what());
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "strale: error: out of memory\n");
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "strale: error: %s\n", e.what());
+    return 1;
+  }
+}

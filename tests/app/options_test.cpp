@@ -1,0 +1,138 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "app/strale/options.h"
+
+using namespace strale::app;
+namespace fs = std::filesystem;
+
+static Options parse(std::vector<std::string> args) { return parse_command_line(args); }
+
+TEST(Options, TheNotesCommandLine) {
+  Options o = parse({"+IEx3.pov", "+X", "+D", "+W512", "+H512"});
+  EXPECT_EQ(o.input, "Ex3.pov");
+  EXPECT_EQ(o.width, 512);
+  EXPECT_EQ(o.height, 512);
+  EXPECT_TRUE(o.display);
+  EXPECT_TRUE(o.allow_interrupt);
+  EXPECT_EQ(output_path(o), "Ex3.png");
+}
+
+TEST(Options, BareSceneAndOutputBesideIt) {
+  Options o = parse({"scenes/Ex3.pov"});
+  EXPECT_EQ(o.input, "scenes/Ex3.pov");
+  EXPECT_EQ(output_path(o), "scenes/Ex3.png");
+  o = parse({"scenes/Ex3.pov", "+FP"});
+  EXPECT_EQ(output_path(o), "scenes/Ex3.ppm");
+  o = parse({"scenes/Ex3.pov", "+Oout"});
+  EXPECT_EQ(output_path(o), "out.png");
+  o = parse({"scenes/Ex3.pov", "+O-"});
+  EXPECT_EQ(output_path(o), "-");
+}
+
+TEST(Options, CaseInsensitiveAndLastOneWins) {
+  Options o = parse({"+w100", "+W200", "+a0.1", "-A", "+am1", "+r4", "+wt2", "-J"});
+  EXPECT_EQ(o.width, 200);
+  EXPECT_FALSE(o.antialias);
+  EXPECT_DOUBLE_EQ(o.aa_threshold, 0.1);
+  EXPECT_EQ(o.aa_method, 1);
+  EXPECT_EQ(o.aa_depth, 4);
+  EXPECT_EQ(o.threads, 2);
+  EXPECT_FALSE(o.jitter);
+  o = parse({"-A", "+A"});
+  EXPECT_TRUE(o.antialias);
+  EXPECT_DOUBLE_EQ(o.aa_threshold, 0.3);
+}
+
+TEST(Options, LibraryPathsAccumulate) {
+  Options o = parse({"+La", "+L/b/c", "Library_Path=d"});
+  ASSERT_EQ(o.library_paths.size(), 3u);
+  EXPECT_EQ(o.library_paths[0], "a");
+  EXPECT_EQ(o.library_paths[1], "/b/c");
+  EXPECT_EQ(o.library_paths[2], "d");
+}
+
+TEST(Options, DebugStreamAndFormats) {
+  Options o = parse({"+GDdebug.txt", "+FN16", "-GD"});
+  ASSERT_TRUE(o.debug_file);
+  EXPECT_EQ(*o.debug_file, "debug.txt");
+  EXPECT_FALSE(o.debug_to_console);
+  EXPECT_EQ(o.bits, 16);
+  EXPECT_EQ(o.format, OutputFormat::Png);
+  o = parse({"+FP"});
+  EXPECT_EQ(o.format, OutputFormat::Ppm);
+  o = parse({"-F"});
+  EXPECT_FALSE(o.output_to_file);
+}
+
+TEST(Options, SubRegionNumbersAndFractions) {
+  Options o = parse({"+W64", "+H64", "+SR0.5", "+SC0.25"});
+  PixelRegion r = resolve_region(o);
+  // As POV-Ray reports it: rows 33 to 64, columns 17 to 64 (1-based).
+  EXPECT_EQ(r.first_row, 32);
+  EXPECT_EQ(r.end_row, 64);
+  EXPECT_EQ(r.first_col, 16);
+  EXPECT_EQ(r.end_col, 64);
+  o = parse({"+W64", "+H64", "+SR10", "+ER20", "+SC1", "+EC1"});
+  r = resolve_region(o);
+  EXPECT_EQ(r.first_row, 9);
+  EXPECT_EQ(r.end_row, 20);
+  EXPECT_EQ(r.first_col, 0);
+  EXPECT_EQ(r.end_col, 1);
+}
+
+TEST(Options, UnknownAndMalformedOptionsAreErrors) {
+  EXPECT_THROW(parse({"+Zfoo"}), OptionError);
+  EXPECT_THROW(parse({"+Wabc"}), OptionError);
+  EXPECT_THROW(parse({"+W0"}), OptionError);
+  EXPECT_THROW(parse({"+I"}), OptionError);
+  EXPECT_THROW(parse({"+FT"}), OptionError);
+  EXPECT_THROW(parse({"--bogus"}), OptionError);
+  EXPECT_THROW(parse({"Bogus_Key=1"}), OptionError);
+  try {
+    parse({"+W512", "+Q99"});
+    FAIL();
+  } catch (const OptionError& e) {
+    EXPECT_NE(std::string(e.what()).find("command line argument 2"), std::string::npos);
+  }
+}
+
+TEST(Options, IniFilesWithSectionsAndErrorLocations) {
+  fs::path dir = fs::temp_directory_path() / "strale_ini_test";
+  fs::create_directories(dir);
+  fs::path ini = dir / "render.ini";
+  std::ofstream(ini) << "; a comment\n"
+                        "Width=320\n"
+                        "Height = 240 ; trailing comment\n"
+                        "Antialias=On\n"
+                        "Antialias_Threshold=0.2\n"
+                        "+L/opt/inc\n"
+                        "[Big]\n"
+                        "Width=1024\n"
+                        "Input_File_Name=\"big scene.pov\"\n";
+  Options o = parse({ini.string()});
+  EXPECT_EQ(o.width, 1024);  // no section named: every section is read, in order
+  EXPECT_EQ(o.height, 240);
+  EXPECT_TRUE(o.antialias);
+  EXPECT_DOUBLE_EQ(o.aa_threshold, 0.2);
+  ASSERT_EQ(o.library_paths.size(), 1u);
+  EXPECT_EQ(o.input, "big scene.pov");
+
+  o = parse({ini.string() + "[big]", "+W10"});
+  EXPECT_EQ(o.width, 10);  // later command-line switches win
+  EXPECT_EQ(o.input, "big scene.pov");
+  EXPECT_EQ(o.height, 600);  // the unnamed part is not read when a section is chosen
+
+  fs::path bad = dir / "bad.ini";
+  std::ofstream(bad) << "Width=320\n  Height=tall\n";
+  try {
+    parse({bad.string()});
+    FAIL();
+  } catch (const OptionError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(bad.string() + ":2:3: error:", 0), 0u) << e.what();
+  }
+  EXPECT_THROW(parse({(dir / "missing.ini").string()}), OptionError);
+  fs::remove_all(dir);
+}
