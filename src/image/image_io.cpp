@@ -36,6 +36,10 @@ void pack_row(const Image& img, int y, int channels, int bits, std::vector<unsig
   }
 }
 
+// libpng prints to stderr by default; Strale reports its own messages instead.
+void png_error_quiet(png_structp png, png_const_charp) { png_longjmp(png, 1); }
+void png_warning_quiet(png_structp, png_const_charp) {}
+
 struct FileCloser {
   void operator()(FILE* f) const {
     if (f) std::fclose(f);
@@ -43,7 +47,7 @@ struct FileCloser {
 };
 
 std::optional<std::string> write_png_stream(const Image& img, FILE* f, const WriteOptions& opt) {
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, png_error_quiet, png_warning_quiet);
   if (!png) return "cannot initialise libpng";
   png_infop info = png_create_info_struct(png);
   if (!info) {
@@ -126,7 +130,7 @@ std::optional<std::string> write_image(const Image& img, const std::string& path
 std::optional<std::string> read_png(const std::string& path, Image& out) {
   std::unique_ptr<FILE, FileCloser> f(std::fopen(path.c_str(), "rb"));
   if (!f) return "cannot open '" + path + "': " + std::strerror(errno);
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, png_error_quiet, png_warning_quiet);
   if (!png) return "cannot initialise libpng";
   png_infop info = png_create_info_struct(png);
   if (!info) {

@@ -77,3 +77,26 @@ TEST(ImageIo, ReadRejectsNonPng) {
   EXPECT_NE(err->find("not a readable PNG"), std::string::npos);
   fs::remove(path);
 }
+
+#include <cmath>
+
+#include "image/compare.h"
+
+TEST(Compare, PsnrAndSsimOfKnownImages) {
+  Image a = gradient(32, 32);
+  EXPECT_TRUE(std::isinf(psnr(a, a)));
+  EXPECT_NEAR(ssim8(a, a), 1.0, 1e-12);
+  // One channel of every pixel off by exactly 4 levels: MSE = 16/3, PSNR = 10 log10(255^2 * 3/16).
+  Image b = a;
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x) {
+      float r = quantize(a.at(x, y).r, 255) / 255.0f;
+      a.at(x, y).r = r;
+      b.at(x, y).r = r < 0.5f ? r + 4 / 255.0f : r - 4 / 255.0f;
+    }
+  EXPECT_NEAR(psnr(a, b), 10 * std::log10(255.0 * 255.0 * 3 / 16), 1e-9);
+  EXPECT_LT(ssim8(a, b), 1.0);
+  EXPECT_GT(ssim8(a, b), 0.9);
+  Image black(32, 32);
+  EXPECT_LT(ssim8(a, black), 0.5);
+}
