@@ -64,6 +64,10 @@ std::optional<std::string> write_png_stream(const Image& img, FILE* f, const Wri
   png_set_IHDR(png, info, img.width(), img.height(), opt.bits,
                opt.alpha ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  if (opt.srgb)
+    png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+  else if (opt.gamma > 0)
+    png_set_gAMA(png, info, 1.0 / opt.gamma);
   png_write_info(png, info);
   for (int y = 0; y < img.height(); ++y) {
     pack_row(img, y, channels, opt.bits, row);

@@ -15,6 +15,10 @@ struct WriteOptions {
   FileFormat format = FileFormat::Png;
   int bits = 8;        // 8 or 16 per channel (PNG); PPM writes 8 or 16 too
   bool alpha = false;  // PNG with an alpha channel (POV-Ray's +UA)
+  // How the values were encoded, recorded in the PNG's sRGB / gAMA chunks as POV-Ray does:
+  // sRGB (POV-Ray 3.7's default File_Gamma) or a plain power-law gamma.
+  bool srgb = true;
+  double gamma = 2.2;
 };
 
 // Returns an error message, or nothing on success. path "-" writes to standard output.
