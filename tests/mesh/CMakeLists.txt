@@ -1,0 +1,14 @@
+# OpenSubdiv is the oracle. Debian's CMake package config names a static library it does not
+# ship, so the shared CPU library and headers are found directly.
+find_library(STRALE_OSD_CPU osdCPU)
+find_path(STRALE_OSD_INCLUDE opensubdiv/far/topologyRefiner.h)
+if(NOT STRALE_OSD_CPU OR NOT STRALE_OSD_INCLUDE)
+  message(FATAL_ERROR "mesh tests need OpenSubdiv (Debian package libosd-dev)")
+endif()
+add_executable(mesh_test
+  osd_oracle.cpp
+  osd_compare_test.cpp
+)
+target_include_directories(mesh_test PRIVATE ${STRALE_OSD_INCLUDE})
+target_link_libraries(mesh_test PRIVATE strale_mesh ${STRALE_OSD_CPU} GTest::gtest_main)
+gtest_discover_tests(mesh_test)
