@@ -187,6 +187,7 @@ struct Scene {
   Color background{0, 0, 0, 0, 0};
   GlobalSettings settings;
   double language_version = 3.7;
+  bool version_set = false;  // a #version directive was given: 3.7's gamma default depends on it
   Stats stats;
   std::vector<std::string> unsupported;  // "what at file:line:column", for render-time warnings
 };

@@ -1,0 +1,4 @@
+# The creation step, camera, tracer and the threaded frame loop.
+add_library(strale_render STATIC build.cpp camera.cpp tracer.cpp render.cpp)
+target_link_libraries(strale_render PUBLIC strale_accel strale_shading strale_shapes strale_scene
+                      strale_image strale_options PRIVATE Threads::Threads)

@@ -1,0 +1,267 @@
+#include "render/build.h"
+
+#include <cmath>
+#include <numbers>
+#include <set>
+
+#include "shapes/box.h"
+#include "shapes/cone.h"
+#include "shapes/csg.h"
+#include "shapes/disc.h"
+#include "shapes/plane.h"
+#include "shapes/polygon.h"
+#include "shapes/smooth_triangle.h"
+#include "shapes/sphere.h"
+#include "shapes/transformed.h"
+#include "shapes/triangle.h"
+
+namespace strale::render {
+
+namespace {
+
+using math::Transform;
+using math::Vec3;
+using shapes::Shape;
+using ShapePtr = std::unique_ptr<Shape>;
+
+class Builder {
+ public:
+  Builder(RenderScene& out, const std::function<void(const std::string&)>& warn)
+      : out_(out), warn_(warn) {}
+
+  void warn_once(const std::string& what, const scene::SourceLocation* where = nullptr) {
+    if (!warned_.insert(what).second) return;
+    (void)where;
+    if (warn_) warn_("unsupported feature (ignored): " + what);
+  }
+
+  const shading::Material* material(const scene::Texture* tex, const scene::Interior* interior,
+                                    const Transform& world) {
+    auto m = std::make_unique<shading::Material>();
+    Transform tex_to_world = tex ? tex->transform.then(world) : world;
+    m->pigment =
+        std::make_shared<shading::Pigment>(tex ? tex->pigment.get() : nullptr, tex_to_world);
+    if (tex && tex->finish) m->finish = *tex->finish;
+    if (interior) {
+      m->ior = interior->ior;
+      m->has_interior = true;
+    }
+    check_finish(m->finish);
+    out_.materials.push_back(std::move(m));
+    return out_.materials.back().get();
+  }
+
+  void check_finish(const scene::Finish& f) {
+    if (f.crand != 0) warn_once("finish crand");
+  }
+
+  ShapePtr make(const scene::Object& obj, const Transform& parent, const shading::Material* mat,
+                const scene::Interior* interior) {
+    Transform world = obj.transform.then(parent);
+    if (obj.interior) interior = obj.interior.get();
+    if (obj.texture) {
+      mat = material(obj.texture.get(), interior, world);
+    } else if (obj.interior && mat) {
+      // Same surface as the parent, own interior.
+      auto m = std::make_unique<shading::Material>(*mat);
+      m->ior = obj.interior->ior;
+      m->has_interior = true;
+      out_.materials.push_back(std::move(m));
+      mat = out_.materials.back().get();
+    }
+    ShapePtr s = std::visit(
+        [&](const auto& shape) { return make_shape(shape, world, mat, interior); }, obj.shape);
+    if (!s) return s;
+    if (obj.inverse) s->inverted = !s->inverted;
+    bool ns = obj.no_shadow, nr = obj.no_reflection, ni = obj.no_image;
+    s->no_shadow = s->no_shadow || ns;
+    s->no_reflection = s->no_reflection || nr;
+    s->no_image = s->no_image || ni;
+    s->for_each_leaf([&](Shape& leaf) {
+      if (!leaf.material) leaf.material = mat ? mat : default_material();
+      leaf.no_shadow = leaf.no_shadow || ns;
+      leaf.no_reflection = leaf.no_reflection || nr;
+      leaf.no_image = leaf.no_image || ni;
+    });
+    if (obj.double_illuminate) warn_once("double_illuminate");
+    return s;
+  }
+
+  const shading::Material* default_material() {
+    if (!default_) default_ = material(nullptr, nullptr, Transform{});
+    return default_;
+  }
+
+ private:
+  static ShapePtr wrap(ShapePtr s, const Transform& world) {
+    if (world.is_identity()) return s;
+    return std::make_unique<shapes::Transformed>(std::move(s), world);
+  }
+  static bool axis_aligned(const Transform& t) {
+    const auto& m = t.matrix().m;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        if (i != j && m[i][j] != 0) return false;
+    return true;
+  }
+
+  ShapePtr make_shape(const scene::Sphere& s, const Transform& w, const shading::Material*,
+                      const scene::Interior*) {
+    double k;
+    if (is_similarity(w, k))
+      return std::make_unique<shapes::Sphere>(w.point(s.center), s.radius * k);
+    return wrap(std::make_unique<shapes::Sphere>(s.center, s.radius), w);
+  }
+  ShapePtr make_shape(const scene::Plane& p, const Transform& w, const shading::Material*,
+                      const scene::Interior*) {
+    double len2 = length_squared(p.normal);
+    if (len2 == 0) return nullptr;
+    Vec3 on_plane = p.normal * (p.distance / std::sqrt(len2));
+    Vec3 n = w.normal(p.normal);
+    Vec3 q = w.point(on_plane);
+    return std::make_unique<shapes::Plane>(n, dot(n, q));
+  }
+  ShapePtr make_shape(const scene::Box& b, const Transform& w, const shading::Material*,
+                      const scene::Interior*) {
+    if (axis_aligned(w))
+      return std::make_unique<shapes::Box>(w.point(b.corner1), w.point(b.corner2));
+    return wrap(std::make_unique<shapes::Box>(b.corner1, b.corner2), w);
+  }
+  ShapePtr make_shape(const scene::Cylinder& c, const Transform& w, const shading::Material* m,
+                      const scene::Interior* i) {
+    return make_shape(scene::Cone{c.base, c.radius, c.cap, c.radius, c.open}, w, m, i);
+  }
+  ShapePtr make_shape(const scene::Cone& c, const Transform& w, const shading::Material*,
+                      const scene::Interior*) {
+    double k;
+    if (is_similarity(w, k))
+      return std::make_unique<shapes::Cone>(w.point(c.base), c.base_radius * k, w.point(c.cap),
+                                            c.cap_radius * k, c.open);
+    return wrap(std::make_unique<shapes::Cone>(c.base, c.base_radius, c.cap, c.cap_radius, c.open),
+                w);
+  }
+  ShapePtr make_shape(const scene::Disc& d, const Transform& w, const shading::Material*,
+                      const scene::Interior*) {
+    double k;
+    if (is_similarity(w, k))
+      return std::make_unique<shapes::Disc>(w.point(d.center), w.normal(d.normal), d.radius * k,
+                                            d.hole_radius * k);
+    return wrap(std::make_unique<shapes::Disc>(d.center, d.normal, d.radius, d.hole_radius), w);
+  }
+  ShapePtr make_shape(const scene::Triangle& t, const Transform& w, const shading::Material*,
+                      const scene::Interior*) {
+    return std::make_unique<shapes::Triangle>(w.point(t.a), w.point(t.b), w.point(t.c));
+  }
+  ShapePtr make_shape(const scene::SmoothTriangle& t, const Transform& w, const shading::Material*,
+                      const scene::Interior*) {
+    return std::make_unique<shapes::SmoothTriangle>(w.point(t.a), w.point(t.b), w.point(t.c),
+                                                    w.normal(t.na), w.normal(t.nb), w.normal(t.nc));
+  }
+  ShapePtr make_shape(const scene::Polygon& p, const Transform& w, const shading::Material*,
+                      const scene::Interior*) {
+    std::vector<Vec3> pts;
+    pts.reserve(p.points.size());
+    for (const Vec3& q : p.points) pts.push_back(w.point(q));
+    return std::make_unique<shapes::Polygon>(pts);
+  }
+  ShapePtr make_shape(const scene::Csg& c, const Transform& w, const shading::Material* m,
+                      const scene::Interior* i) {
+    std::vector<ShapePtr> kids;
+    for (size_t k = 0; k < c.children.size(); ++k) {
+      if (!c.children[k]) continue;
+      ShapePtr s = make(*c.children[k], w, m, i);
+      if (!s) continue;
+      // A difference is the first child intersected with the inverse of the rest.
+      if (c.kind == scene::CsgKind::Difference && k > 0) s->inverted = !s->inverted;
+      kids.push_back(std::move(s));
+    }
+    if (kids.empty()) return nullptr;
+    shapes::CsgOp op = shapes::CsgOp::Union;
+    if (c.kind == scene::CsgKind::Merge) op = shapes::CsgOp::Merge;
+    if (c.kind == scene::CsgKind::Intersection || c.kind == scene::CsgKind::Difference)
+      op = shapes::CsgOp::Intersection;
+    return std::make_unique<shapes::Csg>(op, std::move(kids));
+  }
+  ShapePtr make_shape(const scene::Unsupported& u, const Transform&, const shading::Material*,
+                      const scene::Interior*) {
+    warn_once(u.what);
+    return nullptr;
+  }
+
+  RenderScene& out_;
+  const std::function<void(const std::string&)>& warn_;
+  std::set<std::string> warned_;
+  const shading::Material* default_ = nullptr;
+};
+
+LightInfo make_light(const scene::Light& l, Builder& b) {
+  LightInfo li;
+  li.kind = l.kind;
+  li.location = l.location;
+  li.color = shading::Rgb(l.color);
+  li.shadowless = l.shadowless;
+  li.fade_distance = l.fade_distance;
+  li.fade_power = l.fade_power;
+  Vec3 axis = l.point_at - l.location;
+  li.spot_axis = length(axis) > 0 ? normalize(axis) : Vec3{0, 0, 1};
+  li.direction = -li.spot_axis;
+  constexpr double deg = std::numbers::pi / 180;
+  li.cos_radius = std::cos(l.radius * deg);
+  li.cos_falloff = std::cos(l.falloff * deg);
+  li.tightness = l.tightness;
+  if (l.kind == scene::LightKind::Cylinder) b.warn_once("cylinder light (drawn as a spotlight)");
+  if (l.area) b.warn_once("area_light (drawn as a point light)");
+  return li;
+}
+
+}  // namespace
+
+bool is_similarity(const Transform& t, double& scale) {
+  const auto& m = t.matrix().m;
+  double g[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) g[i][j] = m[i][0] * m[j][0] + m[i][1] * m[j][1] + m[i][2] * m[j][2];
+  double s2 = g[0][0];
+  if (!(s2 > 0)) return false;
+  const double tol = 1e-12 * s2;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      double want = i == j ? s2 : 0;
+      if (std::fabs(g[i][j] - want) > tol) return false;
+    }
+  scale = std::sqrt(s2);
+  return true;
+}
+
+std::unique_ptr<RenderScene> build_scene(const scene::Scene& sc,
+                                         const std::function<void(const std::string&)>& warn) {
+  auto out = std::make_unique<RenderScene>();
+  Builder b(*out, warn);
+  for (const std::string& u : sc.unsupported) b.warn_once(u);
+  if (sc.settings.radiosity) b.warn_once("radiosity");
+  if (sc.camera.kind != scene::CameraKind::Perspective &&
+      sc.camera.kind != scene::CameraKind::Orthographic)
+    b.warn_once("camera type other than perspective and orthographic (drawn as perspective)");
+  out->camera = CameraModel(sc.camera);
+  out->settings = sc.settings;
+  out->background = shading::Rgb(sc.background);
+  out->background_transmit = sc.background.t;
+  for (const scene::Light& l : sc.lights) out->lights.push_back(make_light(l, b));
+
+  std::vector<const Shape*> finite;
+  for (const auto& obj : sc.objects) {
+    if (!obj) continue;
+    ShapePtr s = b.make(*obj, Transform{}, nullptr, nullptr);
+    if (!s) continue;
+    if (s->bounds().is_finite())
+      finite.push_back(s.get());
+    else
+      out->unbounded.push_back(s.get());
+    out->roots.push_back(std::move(s));
+  }
+  out->finite_count = finite.size();
+  out->bvh = accel::Bvh(std::move(finite));
+  return out;
+}
+
+}  // namespace strale::render

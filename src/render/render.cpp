@@ -1,0 +1,183 @@
+#include "render/render.h"
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <cstdint>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "render/build.h"
+#include "render/gamma.h"
+#include "render/sampling.h"
+#include "render/tracer.h"
+
+namespace strale::render {
+
+namespace {
+
+using shading::Rgb;
+
+struct Region {
+  int x0, x1, y0, y1;
+};
+
+// Runs body(row, tracer, stats) for every row of the region over `threads` workers. Rows are
+// handed out by an atomic counter; each row's result depends only on the row, so the image is
+// the same for any thread count.
+template <class Body>
+void parallel_rows(const Region& r, int threads, const RenderScene& scene,
+                   std::vector<ThreadStats>& stats, const std::function<void()>& row_done,
+                   Body&& body) {
+  std::atomic<int> next{r.y0};
+  auto worker = [&](int id) {
+    Tracer tracer(scene);
+    for (;;) {
+      int y = next.fetch_add(1);
+      if (y >= r.y1) break;
+      body(y, tracer, stats[id]);
+      row_done();
+    }
+  };
+  if (threads <= 1) {
+    worker(0);
+    return;
+  }
+  std::vector<std::thread> pool;
+  for (int i = 0; i < threads; ++i) pool.emplace_back(worker, i);
+  for (auto& t : pool) t.join();
+}
+
+}  // namespace
+
+image::Image render(const scene::Scene& scene, const RenderOptions& opt, RenderStats* stats) {
+  const int W = std::max(1, opt.width), H = std::max(1, opt.height);
+  image::Image img(W, H);
+  Region reg{std::clamp(opt.first_col, 0, W), opt.end_col < 0 ? W : std::clamp(opt.end_col, 0, W),
+             std::clamp(opt.first_row, 0, H), opt.end_row < 0 ? H : std::clamp(opt.end_row, 0, H)};
+  for (auto& px : const_cast<std::vector<image::Rgba>&>(img.pixels())) px = {0, 0, 0, 0};
+  if (reg.x0 >= reg.x1 || reg.y0 >= reg.y1) return img;
+
+  std::unique_ptr<RenderScene> rs = build_scene(scene, opt.warning);
+  int threads =
+      opt.threads > 0 ? opt.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<ThreadStats> tstats(static_cast<size_t>(threads));
+
+  const int rw = reg.x1 - reg.x0, rh = reg.y1 - reg.y0;
+  std::vector<Rgb> color(size_t(rw) * rh);
+  std::vector<float> alpha(size_t(rw) * rh, 1.f);
+  auto at = [&](int x, int y) { return size_t(y - reg.y0) * rw + (x - reg.x0); };
+
+  const bool aa = opt.antialias && opt.aa_depth >= 1;
+  const int passes_rows = rh * (aa ? 2 : 1);
+  std::mutex progress_mutex;
+  int rows_done = 0;
+  std::function<void()> row_done = [&] {
+    if (!opt.progress) return;
+    std::lock_guard<std::mutex> lock(progress_mutex);
+    opt.progress(++rows_done, passes_rows);
+  };
+
+  auto sample = [&](Tracer& tr, ThreadStats& st, double px, double py) {
+    double u, v;
+    CameraModel::pixel_to_uv(px, py, W, H, u, v);
+    return tr.trace(rs->camera.ray(u, v), 1, 1.0, st);
+  };
+
+  // Pass 1: one ray through each pixel centre.
+  parallel_rows(reg, threads, *rs, tstats, row_done, [&](int y, Tracer& tr, ThreadStats& st) {
+    for (int x = reg.x0; x < reg.x1; ++x) {
+      TraceResult r = sample(tr, st, x + 0.5, y + 0.5);
+      color[at(x, y)] = r.color;
+      alpha[at(x, y)] = float(r.alpha);
+    }
+  });
+
+  OutputGamma gamma(working_gamma(scene), opt.file_gamma);
+  long long supersampled = 0;
+  if (aa) {
+    // POV-Ray's method 1: a pixel differing from its left or upper neighbour by more than the
+    // threshold (sum of channel differences, colours clipped and encoded with the
+    // antialiasing gamma) is supersampled, and so is that neighbour.
+    std::vector<std::array<float, 3>> key(color.size());
+    const double inv_aa_gamma = opt.aa_gamma > 0 ? 1 / opt.aa_gamma : 1;
+    for (size_t i = 0; i < color.size(); ++i) {
+      const Rgb& c = color[i];
+      const double ch[3] = {c.r, c.g, c.b};
+      for (int k = 0; k < 3; ++k) {
+        double v = gamma.to_linear(std::clamp(ch[k], 0.0, 1.0));
+        key[i][k] = float(std::pow(v, inv_aa_gamma));
+      }
+    }
+    auto differs = [&](size_t a, size_t b) {
+      double d = std::fabs(key[a][0] - key[b][0]) + std::fabs(key[a][1] - key[b][1]) +
+                 std::fabs(key[a][2] - key[b][2]);
+      return d > opt.aa_threshold;
+    };
+    std::vector<uint8_t> mark(color.size(), 0);
+    for (int y = reg.y0; y < reg.y1; ++y)
+      for (int x = reg.x0; x < reg.x1; ++x) {
+        size_t i = at(x, y);
+        if (x > reg.x0 && differs(i, at(x - 1, y))) mark[i] = mark[at(x - 1, y)] = 1;
+        if (y > reg.y0 && differs(i, at(x, y - 1))) mark[i] = mark[at(x, y - 1)] = 1;
+      }
+    const int n = std::clamp(opt.aa_depth, 1, 9);
+    const double jitter = opt.jitter ? opt.jitter_amount : 0;
+    parallel_rows(reg, threads, *rs, tstats, row_done, [&](int y, Tracer& tr, ThreadStats& st) {
+      for (int x = reg.x0; x < reg.x1; ++x) {
+        size_t i = at(x, y);
+        if (!mark[i]) continue;
+        Rgb sum = color[i];
+        double asum = alpha[i];
+        for (int j = 0; j < n; ++j)
+          for (int k = 0; k < n; ++k) {
+            double dx, dy;
+            subsample_offset(x, y, k, j, n, jitter, dx, dy);
+            TraceResult r = sample(tr, st, x + dx, y + dy);
+            sum += r.color;
+            asum += r.alpha;
+          }
+        double inv = 1.0 / (n * n + 1);
+        color[i] = sum * inv;
+        alpha[i] = float(asum * inv);
+      }
+    });
+    for (uint8_t m : mark) supersampled += m;
+  }
+
+  for (int y = reg.y0; y < reg.y1; ++y)
+    for (int x = reg.x0; x < reg.x1; ++x) {
+      const Rgb& c = color[at(x, y)];
+      image::Rgba& px = img.at(x, y);
+      px.r = float(gamma.encode(c.r));
+      px.g = float(gamma.encode(c.g));
+      px.b = float(gamma.encode(c.b));
+      px.a = opt.output_alpha ? std::clamp(alpha[at(x, y)], 0.f, 1.f) : 1.f;
+    }
+
+  if (stats) {
+    ThreadStats all;
+    for (const auto& s : tstats) all.add(s);
+    RenderStats& out = *stats;
+    out = RenderStats{};
+    out.pixels = (long long)rw * rh;
+    out.samples = supersampled * (long long)opt.aa_depth * opt.aa_depth;
+    out.rays = all.rays;
+    out.shadow_rays = all.shadow_rays;
+    out.shadow_hits = all.shadow_hits;
+    out.reflected_rays = all.reflected;
+    out.refracted_rays = all.refracted;
+    out.max_level_reached = all.max_level;
+    for (int k = 0; k < int(shapes::ShapeKind::Count); ++k) {
+      if (all.tests.tests[k] == 0) continue;
+      out.shape_tests.push_back(
+          {shapes::shape_kind_name(shapes::ShapeKind(k)), all.tests.tests[k], all.tests.hits[k]});
+    }
+    out.bbox_tests = all.tests.bbox_tests;
+  }
+  return img;
+}
+
+}  // namespace strale::render

@@ -1,0 +1,3 @@
+# Pigments, finishes and POV-Ray's lighting terms.
+add_library(strale_shading STATIC pigment.cpp lighting.cpp)
+target_link_libraries(strale_shading PUBLIC strale_scene strale_math strale_options)

@@ -1,0 +1,39 @@
+// POV-Ray 3.7's local illumination terms, one function each, so they can be tested alone.
+// Directions: `normal` faces the viewer, `to_light` and `to_eye` are unit vectors away from the
+// surface point.
+#pragma once
+
+#include "math/vec.h"
+#include "scene/description.h"
+#include "shading/rgb.h"
+
+namespace strale::shading {
+
+using math::Vec3;
+
+// Lambert raised to the brilliance: diffuse * cos^brilliance; 0 when the light is behind.
+double diffuse_factor(const scene::Finish& f, double cos_nl);
+
+// Phong: phong * (R . L)^phong_size with R the eye direction mirrored about the normal.
+double phong_factor(const scene::Finish& f, const Vec3& reflected_eye, const Vec3& to_light);
+
+// Blinn specular: specular * (H . N)^(1 / roughness) with H halfway between eye and light.
+double specular_factor(const scene::Finish& f, const Vec3& normal, const Vec3& to_eye,
+                       const Vec3& to_light);
+
+// Colour of a highlight: the light's, tinted toward the pigment by `metallic` with POV-Ray's
+// empirical Fresnel weight of the angle between normal and light.
+Rgb highlight_color(double metallic, double cos_nl, const Rgb& light, const Rgb& pigment);
+
+// POV-Ray's empirical Fresnel curve for metallic tinting: x = angle / 90 degrees.
+double metallic_fresnel(double cos_angle);
+
+// Reflectivity per channel for a view ray meeting the surface at cos_i = -D . N (> 0):
+// min + (max - min) * (1 - cos_i)^falloff, or the Fresnel blend when fresnel is on;
+// `reflection metallic` tints by the pigment.
+Rgb reflectivity(const scene::Finish& f, double cos_i, double ior, const Rgb& pigment);
+
+// Unpolarised dielectric Fresnel reflectance for relative index n = ior_outside / ior_inside...
+double fresnel_dielectric(double cos_i, double ior);
+
+}  // namespace strale::shading

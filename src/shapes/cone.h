@@ -1,0 +1,34 @@
+// Cone frustum along an axis from base (radius r1) to cap (radius r2), with end discs unless
+// open. A cylinder is the frustum with r1 == r2. Solved in a local orthonormal frame.
+#pragma once
+
+#include "shapes/shape.h"
+
+namespace strale::shapes {
+
+class Cone final : public Shape {
+ public:
+  Cone(const Vec3& base, double base_radius, const Vec3& cap, double cap_radius, bool open);
+
+  bool intersect(const Ray& ray, double tmin, double tmax, Hit& hit) const override;
+  void intersect_all(const Ray& ray, double tmin, std::vector<Hit>& out) const override;
+  BBox bounds() const override;
+  bool degenerate() const { return length_ <= 0; }
+
+ protected:
+  bool contains(const Vec3& p) const override;
+
+ private:
+  // Up to four hits (two on the side, one per end disc), unsorted; returns how many.
+  int all(const Ray& ray, double tmin, Hit* hits) const;
+  Vec3 to_local(const Vec3& v) const { return {dot(v, u_), dot(v, v_), dot(v, w_)}; }
+  Vec3 to_world(const Vec3& v) const { return u_ * v.x + v_ * v.y + w_ * v.z; }
+
+  Vec3 base_, cap_;
+  Vec3 u_, v_, w_;  // w_ along the axis
+  double length_;
+  double r1_, r2_, k_;  // radius(z) = r1 + k z for z in [0, length]
+  bool open_;
+};
+
+}  // namespace strale::shapes

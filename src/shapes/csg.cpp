@@ -1,0 +1,96 @@
+#include "shapes/csg.h"
+
+#include <algorithm>
+
+namespace strale::shapes {
+
+Csg::Csg(CsgOp op, std::vector<std::unique_ptr<Shape>> children)
+    : Shape(ShapeKind::Csg), op_(op), children_(std::move(children)) {
+  if (op_ == CsgOp::Intersection) {
+    // Bounded by each child: the intersection of the boxes.
+    constexpr double inf = math::BBox::kInf;
+    bounds_ = {{-inf, -inf, -inf}, {inf, inf, inf}};
+    for (const auto& c : children_) {
+      if (c->inverted) continue;  // an inverted child bounds nothing
+      BBox b = c->bounds();
+      bounds_.lo = max(bounds_.lo, b.lo);
+      bounds_.hi = min(bounds_.hi, b.hi);
+    }
+  } else {
+    for (const auto& c : children_) bounds_.extend(c->bounds());
+  }
+}
+
+void Csg::set_material_if_unset(const shading::Material* m) {
+  Shape::set_material_if_unset(m);
+  for (auto& c : children_) c->set_material_if_unset(m);
+}
+
+void Csg::for_each_leaf(const std::function<void(Shape&)>& f) {
+  for (auto& c : children_) c->for_each_leaf(f);
+}
+
+bool Csg::keep(size_t from, const Vec3& p) const {
+  for (size_t j = 0; j < children_.size(); ++j) {
+    if (j == from) continue;
+    bool in = children_[j]->inside(p);
+    if (op_ == CsgOp::Intersection && !in) return false;
+    if (op_ == CsgOp::Merge && in) return false;
+  }
+  return true;
+}
+
+bool Csg::intersect(const Ray& ray, double tmin, double tmax, Hit& hit) const {
+  bool found = false;
+  if (op_ == CsgOp::Union) {
+    for (const auto& c : children_) {
+      if (c->intersect(ray, tmin, tmax, hit)) {
+        found = true;
+        tmax = hit.t;
+      }
+    }
+    return found;
+  }
+  // Filtered operations: walk every child's hits in order and keep the nearest survivor.
+  thread_local std::vector<Hit> hits;
+  std::vector<Hit> local;
+  local.swap(hits);  // re-entrancy: nested CSG gets its own buffer
+  for (size_t i = 0; i < children_.size(); ++i) {
+    local.clear();
+    children_[i]->intersect_all(ray, tmin, local);
+    for (const Hit& h : local) {
+      if (h.t >= tmax) continue;
+      if (!keep(i, ray.at(h.t))) continue;
+      hit = h;
+      tmax = h.t;
+      found = true;
+    }
+  }
+  local.swap(hits);
+  return found;
+}
+
+void Csg::intersect_all(const Ray& ray, double tmin, std::vector<Hit>& out) const {
+  for (size_t i = 0; i < children_.size(); ++i) {
+    size_t first = out.size();
+    children_[i]->intersect_all(ray, tmin, out);
+    if (op_ == CsgOp::Union) continue;
+    size_t w = first;
+    for (size_t k = first; k < out.size(); ++k)
+      if (keep(i, ray.at(out[k].t))) out[w++] = out[k];
+    out.resize(w);
+  }
+}
+
+bool Csg::contains(const Vec3& p) const {
+  if (op_ == CsgOp::Intersection) {
+    for (const auto& c : children_)
+      if (!c->inside(p)) return false;
+    return !children_.empty();
+  }
+  for (const auto& c : children_)
+    if (c->inside(p)) return true;
+  return false;
+}
+
+}  // namespace strale::shapes

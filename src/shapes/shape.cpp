@@ -1,0 +1,53 @@
+#include "shapes/shape.h"
+
+#include <cmath>
+
+namespace strale::shapes {
+
+const char* shape_kind_name(ShapeKind kind) {
+  switch (kind) {
+    case ShapeKind::Sphere:
+      return "Sphere";
+    case ShapeKind::Plane:
+      return "Plane";
+    case ShapeKind::Box:
+      return "Box";
+    case ShapeKind::Cone:
+      return "Cone";
+    case ShapeKind::Disc:
+      return "Disc";
+    case ShapeKind::Triangle:
+      return "Triangle";
+    case ShapeKind::SmoothTriangle:
+      return "Smooth Triangle";
+    case ShapeKind::Polygon:
+      return "Polygon";
+    case ShapeKind::Csg:
+      return "CSG";
+    case ShapeKind::Transformed:
+      return "Transformed";
+    case ShapeKind::Count:
+      break;
+  }
+  return "?";
+}
+
+int solve_half_quadratic(double a, double b, double c, double& t0, double& t1) {
+  if (a == 0) {
+    if (b == 0) return 0;
+    t0 = t1 = -c / (2 * b);
+    return 1;
+  }
+  double disc = b * b - a * c;
+  if (disc < 0) return 0;
+  double s = std::sqrt(disc);
+  // Numerically stable form: avoid cancellation between -b and s.
+  double q = b > 0 ? -(b + s) : -(b - s);
+  double r0 = q / a, r1 = q != 0 ? c / q : -b / a;
+  if (r0 > r1) std::swap(r0, r1);
+  t0 = r0;
+  t1 = r1;
+  return disc == 0 ? 1 : 2;
+}
+
+}  // namespace strale::shapes

@@ -1,0 +1,97 @@
+// The renderer's geometric primitives: every shape answers the nearest hit along a ray, all hits
+// along a ray (for CSG), whether a point is inside, and its world bounds.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "math/bbox.h"
+#include "math/ray.h"
+#include "math/vec.h"
+
+namespace strale::shading {
+struct Material;
+}
+
+namespace strale::shapes {
+
+using math::BBox;
+using math::Ray;
+using math::Vec3;
+
+class Shape;
+
+// Smallest t accepted by every primitive: hits closer than this along any ray are treated as the
+// surface the ray starts on (POV-Ray's own depth tolerance is of the same order).
+inline constexpr double kMinT = 1e-6;
+
+struct Hit {
+  double t = 0;
+  Vec3 normal;                   // world space, unit length, the shape's outward side
+  const Shape* shape = nullptr;  // the leaf that was hit (carries the material)
+};
+
+enum class ShapeKind {
+  Sphere,
+  Plane,
+  Box,
+  Cone,
+  Disc,
+  Triangle,
+  SmoothTriangle,
+  Polygon,
+  Csg,
+  Transformed,
+  Count
+};
+
+const char* shape_kind_name(ShapeKind kind);
+
+// Per-thread counters of ray-shape tests, as POV-Ray's statistics report them.
+struct TestCounters {
+  long long tests[int(ShapeKind::Count)] = {};
+  long long hits[int(ShapeKind::Count)] = {};
+  long long bbox_tests = 0;
+};
+
+class Shape {
+ public:
+  explicit Shape(ShapeKind kind) : kind_(kind) {}
+  virtual ~Shape() = default;
+  Shape(const Shape&) = delete;
+  Shape& operator=(const Shape&) = delete;
+
+  ShapeKind kind() const { return kind_; }
+
+  // Nearest hit with tmin < t < tmax; fills hit and returns true.
+  virtual bool intersect(const Ray& ray, double tmin, double tmax, Hit& hit) const = 0;
+  // Appends every hit with t > tmin (in any order).
+  virtual void intersect_all(const Ray& ray, double tmin, std::vector<Hit>& out) const = 0;
+  // Solid inside test, honouring `inverse`.
+  bool inside(const Vec3& p) const { return contains(p) != inverted; }
+  // World-space bounds; infinite in some axis for unbounded shapes.
+  virtual BBox bounds() const = 0;
+  // Sets the material of this shape and, for containers, of every leaf without one.
+  virtual void set_material_if_unset(const shading::Material* m) {
+    if (!material) material = m;
+  }
+  // Visits every leaf (the shapes that appear in Hit::shape).
+  virtual void for_each_leaf(const std::function<void(Shape&)>& f) { f(*this); }
+
+  const shading::Material* material = nullptr;
+  bool inverted = false;
+  bool no_shadow = false;
+  bool no_reflection = false;
+  bool no_image = false;
+
+ protected:
+  virtual bool contains(const Vec3& p) const = 0;
+
+ private:
+  ShapeKind kind_;
+};
+
+// Solves a t^2 + 2 b t + c = 0 (the notes' form); returns the number of real roots, ascending.
+int solve_half_quadratic(double a, double b, double c, double& t0, double& t1);
+
+}  // namespace strale::shapes

@@ -1,0 +1,44 @@
+#include "shapes/sphere.h"
+
+#include <cmath>
+
+namespace strale::shapes {
+
+bool Sphere::roots(const Ray& ray, double& t0, double& t1) const {
+  Vec3 oc = ray.origin - center_;
+  double a = dot(ray.direction, ray.direction);
+  double b = dot(oc, ray.direction);
+  double c = dot(oc, oc) - r2_;
+  return solve_half_quadratic(a, b, c, t0, t1) > 0;
+}
+
+Hit Sphere::make_hit(const Ray& ray, double t) const {
+  Hit h;
+  h.t = t;
+  h.normal = (ray.at(t) - center_) / radius_;
+  h.shape = this;
+  return h;
+}
+
+bool Sphere::intersect(const Ray& ray, double tmin, double tmax, Hit& hit) const {
+  double t0, t1;
+  if (!roots(ray, t0, t1)) return false;
+  double t = t0 > tmin ? t0 : t1;
+  if (t <= tmin || t >= tmax) return false;
+  hit = make_hit(ray, t);
+  return true;
+}
+
+void Sphere::intersect_all(const Ray& ray, double tmin, std::vector<Hit>& out) const {
+  double t0, t1;
+  if (!roots(ray, t0, t1)) return;
+  if (t0 > tmin) out.push_back(make_hit(ray, t0));
+  if (t1 > tmin && t1 != t0) out.push_back(make_hit(ray, t1));
+}
+
+BBox Sphere::bounds() const {
+  Vec3 r{radius_, radius_, radius_};
+  return {center_ - r, center_ + r};
+}
+
+}  // namespace strale::shapes

@@ -1,0 +1,5 @@
+add_library(strale_render_test_scenes STATIC scenes.cpp)
+target_link_libraries(strale_render_test_scenes PUBLIC strale_scene strale_options)
+
+add_executable(render_probe probe.cpp)
+target_link_libraries(render_probe PRIVATE strale_render strale_render_test_scenes strale_image)
