@@ -8,6 +8,8 @@ endif()
 add_executable(mesh_test
   osd_oracle.cpp
   osd_compare_test.cpp
+  closed_form_test.cpp
+  mesh_test.cpp
 )
 target_include_directories(mesh_test PRIVATE ${STRALE_OSD_INCLUDE})
 target_link_libraries(mesh_test PRIVATE strale_mesh ${STRALE_OSD_CPU} GTest::gtest_main)

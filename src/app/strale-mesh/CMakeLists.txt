@@ -1,0 +1,3 @@
+add_executable(strale-mesh main.cpp)
+target_link_libraries(strale-mesh PRIVATE strale_meshio)
+install(TARGETS strale-mesh RUNTIME DESTINATION bin)
