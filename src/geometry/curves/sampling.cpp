@@ -80,7 +80,8 @@ void curve_pieces_rec(const std::vector<Vec4>& screen, double u0, double u1,
   const double range = u1 - u0;
   double step, min_step;
   std::vector<math::Vec3> cart;
-  if (rule.method == SamplingMethod::DomainDistance || !project(screen, cart)) {
+  const bool fixed_rate = rule.mesa_quirks && object_space(rule.method);
+  if (rule.method == SamplingMethod::DomainDistance || fixed_rate || !project(screen, cart)) {
     step = min_step = domain_step(
         rule.u_step * (rule.method == SamplingMethod::DomainDistance ? range : 1.0), range);
   } else {
@@ -94,6 +95,10 @@ void curve_pieces_rec(const std::vector<Vec4>& screen, double u0, double u1,
     const double mid = (u0 + u1) * 0.5;
     curve_pieces_rec(lo, u0, mid, rule, depth - 1, out);
     curve_pieces_rec(hi, mid, u1, rule, depth - 1, out);
+    return;
+  }
+  if (step < min_step && rule.mesa_quirks) {
+    out.push_back({u0, u1, 1});
     return;
   }
   // Cap the count so a zero tolerance cannot make the tessellator run away.

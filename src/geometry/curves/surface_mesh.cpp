@@ -25,8 +25,15 @@ TriangleMesh tessellate_surface(const NurbsSurface& surface, const std::vector<T
   for (int r = 0; r < bp.segments_u; ++r)
     for (int s = 0; s < bp.segments_v; ++s) {
       const BezierPatch& p = bp.patches[r * bp.segments_v + s];
+      // The second-difference bound is exact for polynomial patches; for rational ones scale
+      // the tolerance by the spread of the weights, which covers the quotient's extra bend.
+      double wmin = 1e300, wmax = 0;
+      for (const Vec4& q : p.net) wmin = std::min(wmin, q.w), wmax = std::max(wmax, q.w);
+      SamplingRule patch_rule = rule;
+      patch_rule.parametric_tolerance = o.tolerance * wmin / wmax;
       int a, b;
-      patch_steps(p.net, bp.degree_u + 1, bp.degree_v + 1, p.u1 - p.u0, p.v1 - p.v0, rule, a, b);
+      patch_steps(p.net, bp.degree_u + 1, bp.degree_v + 1, p.u1 - p.u0, p.v1 - p.v0, patch_rule, a,
+                  b);
       nu[r] = std::clamp(a, nu[r], o.max_steps);
       nv[s] = std::clamp(b, nv[s], o.max_steps);
     }

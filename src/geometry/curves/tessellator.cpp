@@ -318,22 +318,36 @@ void NurbsRenderer::emit_surface() {
     patch_steps(p.net, ou, ov, p.u1 - p.u0, p.v1 - p.v0, rule_, nus[k], nvs[k]);
   }
   if (loops_.empty()) {
-    // Untrimmed: each patch its own grid of quad strips, as GLU emits it.
-    for (size_t k = 0; k < bp.patches.size(); ++k) {
-      const BezierPatch& p = bp.patches[k];
-      const int nu = nus[k], nv = nvs[k];
-      for (int j = 0; j < nv; ++j) {
-        const double va = p.v0 + (p.v1 - p.v0) * j / nv;
-        const double vb = j + 1 == nv ? p.v1 : p.v0 + (p.v1 - p.v0) * (j + 1) / nv;
-        if (begin_) begin_(Primitive::QuadStrip);
-        for (int i = 0; i <= nu; ++i) {
-          const double u = i == nu ? p.u1 : p.u0 + (p.u1 - p.u0) * i / nu;
-          emit_vertex(u, vb);
-          emit_vertex(u, va);
+    // Untrimmed: each patch its own grid of quad strips, as GLU emits it: patches by u
+    // segment, v segments from the top down; strips run along v when the patch has at least
+    // as many u steps as v steps, else along u.
+    for (int r = 0; r < bp.segments_u; ++r)
+      for (int sv = bp.segments_v - 1; sv >= 0; --sv) {
+        const size_t k = static_cast<size_t>(r) * bp.segments_v + sv;
+        const BezierPatch& p = bp.patches[k];
+        const int nu = nus[k], nv = nvs[k];
+        auto uat = [&](int i) { return i == nu ? p.u1 : p.u0 + (p.u1 - p.u0) * i / nu; };
+        auto vat = [&](int j) { return j == nv ? p.v1 : p.v0 + (p.v1 - p.v0) * j / nv; };
+        if (nu >= nv) {
+          for (int i = 0; i < nu; ++i) {  // strips along v, one per u step
+            if (begin_) begin_(Primitive::QuadStrip);
+            for (int j = 0; j <= nv; ++j) {
+              emit_vertex(uat(i), vat(j));
+              emit_vertex(uat(i + 1), vat(j));
+            }
+            if (end_) end_();
+          }
+        } else {
+          for (int j = nv - 1; j >= 0; --j) {  // strips along u, one per v step, top first
+            if (begin_) begin_(Primitive::QuadStrip);
+            for (int i = 0; i <= nu; ++i) {
+              emit_vertex(uat(i), vat(j + 1));
+              emit_vertex(uat(i), vat(j));
+            }
+            if (end_) end_();
+          }
         }
-        if (end_) end_();
       }
-    }
     return;
   }
   // Trimmed: one tensor grid (the finest steps of each patch column and row), then the
