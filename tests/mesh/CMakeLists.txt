@@ -10,7 +10,8 @@ add_executable(mesh_test
   osd_compare_test.cpp
   closed_form_test.cpp
   mesh_test.cpp
+  meshio_test.cpp
 )
 target_include_directories(mesh_test PRIVATE ${STRALE_OSD_INCLUDE})
-target_link_libraries(mesh_test PRIVATE strale_mesh ${STRALE_OSD_CPU} GTest::gtest_main)
+target_link_libraries(mesh_test PRIVATE strale_meshio ${STRALE_OSD_CPU} GTest::gtest_main)
 gtest_discover_tests(mesh_test)

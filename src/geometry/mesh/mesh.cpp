@@ -1,5 +1,6 @@
 #include "geometry/mesh/mesh.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -92,16 +93,20 @@ void Mesh::build_adjacency() {
   for (Index h = 0; h < nh; ++h) {
     const Index a = he_vert_[h], b = dest(h);
     Index twin = kNone;
-    int same = 0;
+    // Errors name the last face involved: the one a reader saw last, where it went wrong.
+    Index same = 0, last_same = h;
     for (Index i = start[a]; i < start[a + 1]; ++i)
-      if (dest(outgoing[i]) == b) ++same;
+      if (dest(outgoing[i]) == b) {
+        ++same;
+        last_same = std::max(last_same, outgoing[i]);
+      }
     for (Index i = start[b]; i < start[b + 1]; ++i) {
       Index g = outgoing[i];
       if (dest(g) == a) {
         if (twin != kNone)
           throw MeshError("edge " + std::to_string(a) + "-" + std::to_string(b) +
                               " is shared by more than two faces (non-manifold edge)",
-                          he_face_[g]);
+                          he_face_[std::max({g, twin, last_same})]);
         twin = g;
       }
     }
@@ -109,7 +114,7 @@ void Mesh::build_adjacency() {
       throw MeshError("edge " + std::to_string(a) + "-" + std::to_string(b) +
                           " is used twice in the same direction (non-manifold edge or "
                           "inconsistently oriented faces)",
-                      he_face_[h]);
+                      he_face_[last_same]);
     he_twin_[h] = twin;
     if (twin == kNone || h < twin) {
       he_edge_[h] = Index(edge_he_.size());
@@ -142,7 +147,7 @@ void Mesh::build_adjacency() {
     if (seen != count || boundaries > 1)
       throw MeshError("vertex " + std::to_string(v) +
                           " joins faces that do not form a single fan (non-manifold vertex)",
-                      he_face_[first]);
+                      he_face_[outgoing[start[v + 1] - 1]]);
     vert_he_[v] = first;
   }
   finish_uniform_size();

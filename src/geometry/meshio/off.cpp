@@ -51,8 +51,10 @@ Mesh read_off(std::string_view text, const std::string& name) {
   } else {
     c.error("missing OFF header");
   }
-  if (w.size() == first && !next_line(c, w)) c.error("missing vertex and face counts");
-  if (w.size() == first) first = 0;
+  if (w.size() == first) {  // counts on their own line
+    if (!next_line(c, w)) c.error("missing vertex and face counts");
+    first = 0;
+  }
   if (w.size() < first + 2) c.error("expected vertex, face and edge counts");
   const long long nv = integer(c, w[first], "a vertex count");
   const long long nf = integer(c, w[first + 1], "a face count");

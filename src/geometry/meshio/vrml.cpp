@@ -53,7 +53,14 @@ class Parser {
   }
 
  private:
-  void skip() { c_.skip_space('#'); }
+  // Commas are white space in VRML.
+  void skip() {
+    for (;;) {
+      c_.skip_space('#');
+      if (c_.peek() != ',') return;
+      c_.advance();
+    }
+  }
   bool is_punct(char ch) const { return ch == '{' || ch == '}' || ch == '[' || ch == ']'; }
 
   // The next token: a bracket, a quoted string (returned with its quotes) or a word.
