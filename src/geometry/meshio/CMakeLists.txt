@@ -1,2 +1,9 @@
-add_library(strale_meshio STATIC meshio.cpp obj.cpp off.cpp ply.cpp vrml.cpp stl_mesh2.cpp)
-    target_link_libraries(strale_meshio PUBLIC strale_mesh)
+add_library(strale_meshio STATIC
+  meshio.cpp
+  obj.cpp
+  off.cpp
+  ply.cpp
+  vrml.cpp
+  stl_mesh2.cpp
+)
+target_link_libraries(strale_meshio PUBLIC strale_mesh)
