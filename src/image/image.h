@@ -5,6 +5,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "image/populated_allocator.h"
+
 namespace strale::image {
 
 struct Rgba {
@@ -20,11 +22,11 @@ class Image {
   int height() const { return height_; }
   Rgba& at(int x, int y) { return pixels_[size_t(y) * width_ + x]; }
   const Rgba& at(int x, int y) const { return pixels_[size_t(y) * width_ + x]; }
-  const std::vector<Rgba>& pixels() const { return pixels_; }
+  const std::vector<Rgba, PopulatedAllocator<Rgba>>& pixels() const { return pixels_; }
 
  private:
   int width_ = 0, height_ = 0;
-  std::vector<Rgba> pixels_;
+  std::vector<Rgba, PopulatedAllocator<Rgba>> pixels_;
 };
 
 }  // namespace strale::image

@@ -47,6 +47,7 @@ class Builder {
       m->has_interior = true;
     }
     check_finish(m->finish);
+    m->finalize();
     out_.materials.push_back(std::move(m));
     return out_.materials.back().get();
   }
@@ -66,6 +67,7 @@ class Builder {
       auto m = std::make_unique<shading::Material>(*mat);
       m->ior = obj.interior->ior;
       m->has_interior = true;
+      m->finalize();
       out_.materials.push_back(std::move(m));
       mat = out_.materials.back().get();
     }

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <optional>
+#include <vector>
 
 #include "scene/description.h"
 
@@ -31,6 +32,28 @@ class OutputGamma {
     if (!working_) return v;
     return *working_ == 1 ? v : std::pow(v, *working_);
   }
+  // A table of a monotonic curve on [0, 1] with linear interpolation: the output encodings are
+  // evaluated for millions of pixels, and the table is far below an 8- or 16-bit step off.
+  class Table {
+   public:
+    template <class F>
+    explicit Table(F f) : v_(kSize + 2) {
+      for (int i = 0; i <= kSize + 1; ++i) v_[i] = f(std::min(1.0, double(i) / kSize));
+    }
+    double operator()(double x) const {
+      if (!(x > 0)) return v_[0];
+      if (x >= 1) return v_[kSize];
+      double p = x * kSize;
+      int i = int(p);
+      double f = p - i;
+      return v_[i] + (v_[i + 1] - v_[i]) * f;
+    }
+
+   private:
+    static constexpr int kSize = 1 << 15;
+    std::vector<double> v_;
+  };
+
   static double srgb_encode(double lin) {
     return lin <= 0.0031308 ? 12.92 * lin : 1.055 * std::pow(lin, 1 / 2.4) - 0.055;
   }

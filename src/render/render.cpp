@@ -57,7 +57,11 @@ image::Image render(const scene::Scene& scene, const RenderOptions& opt, RenderS
   image::Image img(W, H);
   Region reg{std::clamp(opt.first_col, 0, W), opt.end_col < 0 ? W : std::clamp(opt.end_col, 0, W),
              std::clamp(opt.first_row, 0, H), opt.end_row < 0 ? H : std::clamp(opt.end_row, 0, H)};
-  for (auto& px : const_cast<std::vector<image::Rgba>&>(img.pixels())) px = {0, 0, 0, 0};
+  if (reg.x0 > 0 || reg.y0 > 0 || reg.x1 < W || reg.y1 < H) {
+    // Outside a sub-region: transparent black.
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) img.at(x, y) = {0, 0, 0, 0};
+  }
   if (reg.x0 >= reg.x1 || reg.y0 >= reg.y1) return img;
 
   std::unique_ptr<RenderScene> rs = build_scene(scene, opt.warning);
@@ -66,9 +70,10 @@ image::Image render(const scene::Scene& scene, const RenderOptions& opt, RenderS
   std::vector<ThreadStats> tstats(static_cast<size_t>(threads));
 
   const int rw = reg.x1 - reg.x0, rh = reg.y1 - reg.y0;
-  std::vector<Rgb> color(size_t(rw) * rh);
-  std::vector<float> alpha(size_t(rw) * rh, 1.f);
-  auto at = [&](int x, int y) { return size_t(y - reg.y0) * rw + (x - reg.x0); };
+  // The image holds working-space colours until a row is final, then its encoded values.
+  auto put = [&](int x, int y, const Rgb& c, double a) {
+    img.at(x, y) = {float(c.r), float(c.g), float(c.b), float(a)};
+  };
 
   const bool aa = opt.antialias && opt.aa_depth >= 1;
   const int passes_rows = rh * (aa ? 2 : 1);
@@ -86,51 +91,64 @@ image::Image render(const scene::Scene& scene, const RenderOptions& opt, RenderS
     return tr.trace(rs->camera.ray(u, v), 1, 1.0, st);
   };
 
+  OutputGamma gamma(working_gamma(scene), opt.file_gamma);
+  const OutputGamma::Table encode([&](double v) { return gamma.encode(v); });
+  const double inv_aa_gamma = opt.aa_gamma > 0 ? 1 / opt.aa_gamma : 1;
+  const OutputGamma::Table aa_key(
+      [&](double v) { return std::pow(gamma.to_linear(v), inv_aa_gamma); });
+  auto write_row = [&](int y) {
+    for (int x = reg.x0; x < reg.x1; ++x) {
+      image::Rgba& px = img.at(x, y);
+      px.r = float(encode(px.r));
+      px.g = float(encode(px.g));
+      px.b = float(encode(px.b));
+      px.a = opt.output_alpha ? std::clamp(px.a, 0.f, 1.f) : 1.f;
+    }
+  };
+
   // Pass 1: one ray through each pixel centre.
   parallel_rows(reg, threads, *rs, tstats, row_done, [&](int y, Tracer& tr, ThreadStats& st) {
     for (int x = reg.x0; x < reg.x1; ++x) {
       TraceResult r = sample(tr, st, x + 0.5, y + 0.5);
-      color[at(x, y)] = r.color;
-      alpha[at(x, y)] = float(r.alpha);
+      put(x, y, r.color, r.alpha);
     }
+    if (!aa) write_row(y);
   });
 
-  OutputGamma gamma(working_gamma(scene), opt.file_gamma);
   long long supersampled = 0;
   if (aa) {
     // POV-Ray's method 1: a pixel differing from its left or upper neighbour by more than the
-    // threshold (sum of channel differences, colours clipped and encoded with the
-    // antialiasing gamma) is supersampled, and so is that neighbour.
-    std::vector<std::array<float, 3>> key(color.size());
-    const double inv_aa_gamma = opt.aa_gamma > 0 ? 1 / opt.aa_gamma : 1;
-    for (size_t i = 0; i < color.size(); ++i) {
-      const Rgb& c = color[i];
-      const double ch[3] = {c.r, c.g, c.b};
-      for (int k = 0; k < 3; ++k) {
-        double v = gamma.to_linear(std::clamp(ch[k], 0.0, 1.0));
-        key[i][k] = float(std::pow(v, inv_aa_gamma));
-      }
-    }
-    auto differs = [&](size_t a, size_t b) {
-      double d = std::fabs(key[a][0] - key[b][0]) + std::fabs(key[a][1] - key[b][1]) +
-                 std::fabs(key[a][2] - key[b][2]);
-      return d > opt.aa_threshold;
-    };
-    std::vector<uint8_t> mark(color.size(), 0);
-    for (int y = reg.y0; y < reg.y1; ++y)
+    // threshold is supersampled, and so is that neighbour. Colours are compared clipped to
+    // [0, 1] and encoded with the antialiasing gamma, by the sum of the channel differences.
+    std::vector<uint8_t> mark(size_t(rw) * size_t(rh), 0);
+    auto idx = [&](int x, int y) { return size_t(y - reg.y0) * size_t(rw) + size_t(x - reg.x0); };
+    std::vector<std::array<float, 3>> prev(rw), cur(rw);
+    for (int y = reg.y0; y < reg.y1; ++y) {
       for (int x = reg.x0; x < reg.x1; ++x) {
-        size_t i = at(x, y);
-        if (x > reg.x0 && differs(i, at(x - 1, y))) mark[i] = mark[at(x - 1, y)] = 1;
-        if (y > reg.y0 && differs(i, at(x, y - 1))) mark[i] = mark[at(x, y - 1)] = 1;
+        const image::Rgba& p = img.at(x, y);
+        cur[x - reg.x0] = {float(aa_key(p.r)), float(aa_key(p.g)), float(aa_key(p.b))};
       }
+      auto diff = [](const std::array<float, 3>& a, const std::array<float, 3>& b) {
+        return std::fabs(a[0] - b[0]) + std::fabs(a[1] - b[1]) + std::fabs(a[2] - b[2]);
+      };
+      for (int x = reg.x0; x < reg.x1; ++x) {
+        size_t c = size_t(x - reg.x0);
+        if (x > reg.x0 && diff(cur[c], cur[c - 1]) > opt.aa_threshold)
+          mark[idx(x, y)] = mark[idx(x - 1, y)] = 1;
+        if (y > reg.y0 && diff(cur[c], prev[c]) > opt.aa_threshold)
+          mark[idx(x, y)] = mark[idx(x, y - 1)] = 1;
+      }
+      std::swap(prev, cur);
+    }
     const int n = std::clamp(opt.aa_depth, 1, 9);
     const double jitter = opt.jitter ? opt.jitter_amount : 0;
     parallel_rows(reg, threads, *rs, tstats, row_done, [&](int y, Tracer& tr, ThreadStats& st) {
       for (int x = reg.x0; x < reg.x1; ++x) {
-        size_t i = at(x, y);
-        if (!mark[i]) continue;
-        Rgb sum = color[i];
-        double asum = alpha[i];
+        if (!mark[idx(x, y)]) continue;
+        // The centre sample from pass 1 is averaged in with the n x n new ones.
+        const image::Rgba& p = img.at(x, y);
+        Rgb sum{p.r, p.g, p.b};
+        double asum = p.a;
         for (int j = 0; j < n; ++j)
           for (int k = 0; k < n; ++k) {
             double dx, dy;
@@ -140,29 +158,19 @@ image::Image render(const scene::Scene& scene, const RenderOptions& opt, RenderS
             asum += r.alpha;
           }
         double inv = 1.0 / (n * n + 1);
-        color[i] = sum * inv;
-        alpha[i] = float(asum * inv);
+        put(x, y, sum * inv, asum * inv);
       }
+      write_row(y);
     });
     for (uint8_t m : mark) supersampled += m;
   }
-
-  for (int y = reg.y0; y < reg.y1; ++y)
-    for (int x = reg.x0; x < reg.x1; ++x) {
-      const Rgb& c = color[at(x, y)];
-      image::Rgba& px = img.at(x, y);
-      px.r = float(gamma.encode(c.r));
-      px.g = float(gamma.encode(c.g));
-      px.b = float(gamma.encode(c.b));
-      px.a = opt.output_alpha ? std::clamp(alpha[at(x, y)], 0.f, 1.f) : 1.f;
-    }
 
   if (stats) {
     ThreadStats all;
     for (const auto& s : tstats) all.add(s);
     RenderStats& out = *stats;
     out = RenderStats{};
-    out.pixels = (long long)rw * rh;
+    out.pixels = (long long)(reg.x1 - reg.x0) * (reg.y1 - reg.y0);
     out.samples = supersampled * (long long)opt.aa_depth * opt.aa_depth;
     out.rays = all.rays;
     out.shadow_rays = all.shadow_rays;

@@ -103,22 +103,21 @@ Rgb Tracer::light_through(const Vec3& p, const Vec3& dir, double dist, size_t li
   // POV-Ray-style cache: the last opaque occluder of this light is likely to block again.
   Hit h;
   if (const Shape* c = shadow_cache_[li]) {
-    if (c->intersect(ray, tmin, tmax, h) && !h.shape->no_shadow) {
-      const auto& col = h.shape->material->pigment->evaluate(ray.at(h.t));
-      if (col.f + col.t <= 0) {
-        ++st.shadow_hits;
-        return {};
-      }
+    if (c->intersect(ray, tmin, tmax, h) && !h.shape->no_shadow && h.shape->material->opaque) {
+      ++st.shadow_hits;
+      return {};
     }
   }
   bool transparent = false;
   const Shape* blocker = nullptr;
   auto opaque = [&](const Hit& hit) {
     if (hit.shape->no_shadow) return false;
-    const auto& col = hit.shape->material->pigment->evaluate(ray.at(hit.t));
-    if (col.f + col.t > 0) {
-      transparent = true;
-      return false;
+    if (!hit.shape->material->opaque) {
+      const auto& col = hit.shape->material->pigment->evaluate(ray.at(hit.t));
+      if (col.f + col.t > 0) {
+        transparent = true;
+        return false;
+      }
     }
     blocker = hit.shape;
     return true;
@@ -195,7 +194,7 @@ Rgb Tracer::shade(const Ray& ray, const Hit& hit, int level, double weight, Thre
   Vec3 to_eye = -ray.direction;
   double cos_i = dot(to_eye, n);
   Vec3 refl_dir = ray.direction + n * (2 * cos_i);
-  bool highlights = fin.phong > 0 || fin.specular > 0;
+  const bool highlights = mat.highlights;
   for (size_t i = 0; i < scene_.lights.size(); ++i) {
     const LightInfo& l = scene_.lights[i];
     Vec3 to_light;
@@ -222,7 +221,7 @@ Rgb Tracer::shade(const Ray& ray, const Hit& hit, int level, double weight, Thre
   int max_level = scene_.settings.max_trace_level;
   double bailout = scene_.settings.adc_bailout;
   if (level < max_level) {
-    Rgb refl = shading::reflectivity(fin, cos_i, mat.ior, pig);
+    Rgb refl = mat.reflective ? shading::reflectivity(fin, cos_i, mat.ior, pig) : Rgb{};
     if (!refl.is_zero()) {
       double w = weight * refl.max();
       if (w >= bailout) {

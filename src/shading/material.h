@@ -13,6 +13,16 @@ struct Material {
   scene::Finish finish;
   double ior = 1.0;  // from the interior, for fresnel reflection and refraction
   bool has_interior = false;
+  // Derived by finalize(): what shading can skip.
+  bool opaque = true;       // the pigment never has filter or transmit
+  bool reflective = false;  // some reflection
+  bool highlights = false;  // phong or specular
+  void finalize() {
+    opaque = !pigment || !pigment->may_be_transparent();
+    const scene::Color &lo = finish.reflection_min, &hi = finish.reflection_max;
+    reflective = lo.r > 0 || lo.g > 0 || lo.b > 0 || hi.r > 0 || hi.g > 0 || hi.b > 0;
+    highlights = finish.phong > 0 || finish.specular > 0;
+  }
 };
 
 }  // namespace strale::shading

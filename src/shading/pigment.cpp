@@ -33,6 +33,13 @@ Pigment::Pigment(const scene::Pigment* source, const math::Transform& to_world) 
   }
 }
 
+bool Pigment::may_be_transparent() const {
+  if (kind_ == scene::PatternKind::Solid) return color_.f > 0 || color_.t > 0;
+  for (const auto& e : entries_)
+    if (e->may_be_transparent()) return true;
+  return false;
+}
+
 scene::Color Pigment::evaluate(const Vec3& world) const {
   if (kind_ == scene::PatternKind::Solid) return color_;
   return eval_pattern(world);
@@ -43,7 +50,7 @@ scene::Color Pigment::eval_pattern(const Vec3& world) const {
   switch (kind_) {
     case scene::PatternKind::Checker:
       return entries_[checker_value(p)]->evaluate(world);
-    case scene::PatternKind::Solid:
+    default:  // Solid, and patterns not drawn yet (the creation step warns about those)
       break;
   }
   return color_;

@@ -23,6 +23,8 @@ class Pigment {
 
   // Colour with filter and transmit at a world point.
   scene::Color evaluate(const Vec3& world) const;
+  // False when no point of the pigment has filter or transmit (shadow rays then need no colour).
+  bool may_be_transparent() const;
   bool is_solid() const { return kind_ == scene::PatternKind::Solid; }
   const scene::Color& solid_color() const { return color_; }
 

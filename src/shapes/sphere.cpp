@@ -21,9 +21,17 @@ Hit Sphere::make_hit(const Ray& ray, double t) const {
 }
 
 bool Sphere::intersect(const Ray& ray, double tmin, double tmax, Hit& hit) const {
-  double t0, t1;
-  if (!roots(ray, t0, t1)) return false;
-  double t = t0 > tmin ? t0 : t1;
+  // The notes' A t^2 + 2 B t + C = 0, with early exits before the square root.
+  Vec3 oc = ray.origin - center_;
+  double b = dot(oc, ray.direction);
+  double c = dot(oc, oc) - r2_;
+  if (c > 0 && b > 0) return false;  // outside and moving away
+  double a = dot(ray.direction, ray.direction);
+  double disc = b * b - a * c;
+  if (disc < 0) return false;
+  double s = std::sqrt(disc);
+  double t = (-b - s) / a;
+  if (t <= tmin) t = (-b + s) / a;
   if (t <= tmin || t >= tmax) return false;
   hit = make_hit(ray, t);
   return true;

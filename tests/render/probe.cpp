@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
     if (a.rfind("+A", 0) == 0) {
       opt.antialias = true;
       if (a.size() > 2) opt.aa_threshold = std::atof(a.c_str() + 2);
+    } else if (a == "-J") {
+      opt.jitter = false;
     } else if (a.rfind("+WT", 0) == 0) {
       opt.threads = std::atoi(a.c_str() + 3);
     } else if (ref.empty()) {
