@@ -11,7 +11,11 @@ add_executable(mesh_test
   closed_form_test.cpp
   mesh_test.cpp
   meshio_test.cpp
+  tool_test.cpp
 )
 target_include_directories(mesh_test PRIVATE ${STRALE_OSD_INCLUDE})
 target_link_libraries(mesh_test PRIVATE strale_meshio ${STRALE_OSD_CPU} GTest::gtest_main)
+# The command-line tests run the real tool.
+add_dependencies(mesh_test strale-mesh)
+target_compile_definitions(mesh_test PRIVATE STRALE_MESH_TOOL="$<TARGET_FILE:strale-mesh>")
 gtest_discover_tests(mesh_test)
