@@ -29,6 +29,7 @@ enum class PatternKind {
   Solid,    // a plain colour
   Checker,  // two entries
   // Later issues add the other patterns (bozo, gradient, image_map, ...).
+  Unsupported,  // a pattern the language accepts but Strale does not draw yet (see Scene::unsupported)
 };
 
 struct Pigment {
@@ -54,6 +55,7 @@ struct Finish {
   double reflection_falloff = 1.0;
   bool reflection_fresnel = false;
   double reflection_metallic = 0.0;
+  double reflection_exponent = 1.0;  // "exponent" in reflection { } or reflection_exponent
   bool conserve_energy = false;
   double crand = 0.0;
   SourceLocation where;
@@ -73,6 +75,8 @@ struct Interior {
   double fade_distance = 0.0;
   double fade_power = 0.0;
   Color fade_color{0, 0, 0};
+  double dispersion = 1.0;
+  int dispersion_samples = 7;
 };
 
 // ---------------------------------------------------------------- shapes
@@ -95,11 +99,15 @@ struct Polygon { std::vector<Vec3> points; };
 
 struct Object;
 using ObjectPtr = std::shared_ptr<const Object>;
+struct Light;
 
 enum class CsgKind { Union, Merge, Intersection, Difference };
 struct Csg {
   CsgKind kind = CsgKind::Union;
   std::vector<ObjectPtr> children;
+  // Light sources written inside this CSG, in its object space (the SDL also lists them, with
+  // every enclosing transform applied, in Scene::lights; keep these for light groups later).
+  std::vector<std::shared_ptr<const Light>> lights;
 };
 
 // A feature that the language accepts but no renderer draws yet: the creation step warns once
@@ -120,6 +128,7 @@ struct Object {
   bool no_image = false;
   bool hollow = false;
   bool double_illuminate = false;
+  bool no_radiosity = false;
   SourceLocation where;
 };
 
@@ -142,6 +151,7 @@ struct Light {
   int adaptive = 0;
   bool jitter = false, circular = false, orient = false;
   bool media_interaction = true, media_attenuation = false;
+  bool area_illumination = false;
   SourceLocation where;
 };
 
@@ -171,6 +181,20 @@ struct GlobalSettings {
   int number_of_waves = 10;
   bool radiosity = false;  // details come with the radiosity issue
   SourceLocation radiosity_where;
+  // radiosity { } as written (POV-Ray 3.7 defaults), recorded for the radiosity issue.
+  struct Radiosity {
+    double adc_bailout = 0.01, brightness = 1.0, error_bound = 1.8, gray_threshold = 0.0;
+    double low_error_factor = 0.5, maximum_reuse = 0.2, minimum_reuse = 0.015;
+    double pretrace_start = 0.08, pretrace_end = 0.04;
+    int count = 35, count_directions = 0, nearest_count = 5, nearest_count_min = 0;
+    int recursion_limit = 2, max_sample_set = 0;
+    double max_sample = -1;
+    bool always_sample = false, normal = false, media = false, subsurface = false;
+    std::string load_file, save_file;
+  } radiosity_settings;
+  int noise_generator = 2;
+  int max_intersections = 64;
+  bool photons = false;  // photons { } given (not rendered yet; see Scene::unsupported)
 };
 
 struct Stats {

@@ -1,0 +1,19 @@
+# The POV-Ray 3.7 scene-language front end: text in, scene description out.
+add_library(strale_sdl STATIC
+  camera.cpp
+  directives.cpp
+  expression.cpp
+  functions.cpp
+  keywords.cpp
+  lexer.cpp
+  light.cpp
+  objects.cpp
+  parse.cpp
+  settings.cpp
+  statistics.cpp
+  stream.cpp
+  texture.cpp
+  transforms.cpp
+)
+target_link_libraries(strale_sdl PUBLIC strale_scene PRIVATE strale_options Threads::Threads)
+target_compile_definitions(strale_sdl PRIVATE STRALE_SHARE_INCLUDE_DIR="${STRALE_SHARE_INCLUDE_DIR}")

@@ -1,0 +1,153 @@
+// camera: POV-Ray 3.7's order-dependent placement rules, reduced to final location, direction,
+// up and right vectors.
+#include <cmath>
+
+#include "sdl/interpreter.h"
+
+namespace strale::sdl {
+
+namespace {
+
+constexpr double kPi = 3.1415926535897932384626;
+
+// look_at keeps the lengths of direction, up and right and their handedness, and turns them so
+// direction points at the target and up leans toward the sky.
+void apply_look_at(CameraState& s, const scene::Vec3& target) {
+  scene::Camera& c = s.camera;
+  double dl = math::length(c.direction), ul = math::length(c.up), rl = math::length(c.right);
+  double handed = math::dot(math::cross(c.up, c.direction), c.right);
+  scene::Vec3 d = math::normalize(target - c.location);
+  scene::Vec3 r = math::normalize(math::cross(s.sky, d));
+  scene::Vec3 u = math::normalize(math::cross(d, r));
+  c.direction = d * dl;
+  c.right = r * (handed > 0 ? rl : -rl);
+  c.up = u * ul;
+}
+
+}  // namespace
+
+std::shared_ptr<const CameraState> Interpreter::parse_camera(const Token& kw) {
+  expect_lbrace("camera");
+  NestGuard guard(*this, kw);
+  auto s = std::make_shared<CameraState>();
+  Token first = peek();
+  if (first.kind == Tok::Ident) {
+    Value* v = lookup(first.index);
+    if (v && v->type == ValueType::Camera) {
+      next();
+      *s = *v->get<CameraState>();
+    }
+  }
+  scene::Camera& c = s->camera;
+  c.where = where(kw);
+  bool angle_set = c.angle > 0;
+  for (;;) {
+    Token t = next();
+    if (t.is(Sym::RBrace)) break;
+    if (t.kind == Tok::End) fail(kw, "unclosed '{' (end of file reached before its '}')");
+    scene::Transform tr;
+    if (try_transform(t, tr)) {
+      c.location = tr.point(c.location);
+      c.direction = tr.vector(c.direction);
+      c.up = tr.vector(c.up);
+      c.right = tr.vector(c.right);
+      continue;
+    }
+    if (t.kind != Tok::Keyword) fail(t, "expected a camera item, found " + describe(t));
+    switch (t.kw()) {
+      case Kw::k_perspective:
+        c.kind = scene::CameraKind::Perspective;
+        break;
+      case Kw::k_orthographic:
+        c.kind = scene::CameraKind::Orthographic;
+        break;
+      case Kw::k_fisheye:
+        c.kind = scene::CameraKind::Fisheye;
+        break;
+      case Kw::k_ultra_wide_angle:
+        c.kind = scene::CameraKind::UltraWideAngle;
+        break;
+      case Kw::k_omnimax:
+        c.kind = scene::CameraKind::Omnimax;
+        break;
+      case Kw::k_panoramic:
+        c.kind = scene::CameraKind::Panoramic;
+        break;
+      case Kw::k_spherical:
+        c.kind = scene::CameraKind::Spherical;
+        break;
+      case Kw::k_cylinder:
+        c.kind = scene::CameraKind::Cylinder;
+        c.cylinder_type = static_cast<int>(parse_float());
+        if (c.cylinder_type < 1 || c.cylinder_type > 4)
+          fail(t, "cylinder camera type must be 1 to 4");
+        break;
+      case Kw::k_mesh_camera:
+        not_supported(t, "mesh_camera");
+      case Kw::k_location:
+        c.location = parse_vector();
+        break;
+      case Kw::k_direction:
+        c.direction = parse_vector();
+        break;
+      case Kw::k_right:
+        c.right = parse_vector();
+        break;
+      case Kw::k_up:
+        c.up = parse_vector();
+        break;
+      case Kw::k_sky:
+        s->sky = parse_vector();
+        break;
+      case Kw::k_look_at: {
+        Token at = peek();
+        s->look_at = parse_vector();
+        s->has_look_at = true;
+        if (math::length(s->look_at - c.location) == 0)
+          fail(at, "look_at is the camera's location");
+        apply_look_at(*s, s->look_at);
+        break;
+      }
+      case Kw::k_angle: {
+        Token at = peek();
+        c.angle = parse_float();
+        if (accept(Sym::Comma)) parse_float();  // the vertical angle of spherical cameras
+        if (c.angle < 0) fail(at, "the camera angle must not be negative");
+        if (c.kind == scene::CameraKind::Perspective && c.angle >= 180)
+          fail(at, "a perspective camera's angle must be less than 180 degrees");
+        angle_set = true;
+        break;
+      }
+      case Kw::k_aperture: {
+        double a = parse_float();
+        if (a > 0) note_unsupported(t, "camera focal blur (aperture)");
+        break;
+      }
+      case Kw::k_focal_point:
+        parse_vector();
+        break;
+      case Kw::k_blur_samples:
+        parse_float();
+        if (accept(Sym::Comma)) parse_float();
+        break;
+      case Kw::k_confidence:
+      case Kw::k_variance:
+        parse_float();
+        break;
+      case Kw::k_normal: {
+        expect_lbrace("normal");
+        skip_block(t, "camera normal");
+        break;
+      }
+      default:
+        fail(t, "expected a camera item, found " + describe(t));
+    }
+  }
+  if (angle_set && c.angle > 0 && c.kind == scene::CameraKind::Perspective) {
+    double len = 0.5 * math::length(c.right) / std::tan(c.angle * kPi / 360.0);
+    c.direction = math::normalize(c.direction) * len;
+  }
+  return s;
+}
+
+}  // namespace strale::sdl

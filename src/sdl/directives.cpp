@@ -1,0 +1,318 @@
+// The # directives: declarations, conditionals, loops, macros, includes and messages.
+#include <cmath>
+
+#include "sdl/interpreter.h"
+
+namespace strale::sdl {
+
+double Interpreter::parse_paren_condition() {
+  expect(Sym::LParen, "before the condition");
+  Value v = parse_full_expression();
+  if (v.type != ValueType::Float)
+    fail_here(std::string("the condition must be a float, not a ") + value_type_name(v.type));
+  if (!accept_raw(Sym::RParen)) {
+    Token t = next();
+    fail(t, "expected ')' after the condition, found " + describe(t));
+  }
+  return v.v[0];
+}
+
+void Interpreter::directive(const Token& hash) {
+  Token k = raw_next();
+  if (k.kind != Tok::Keyword) {
+    if (k.kind == Tok::Ident) fail(k, "unknown directive '#" + ident_name(k) + "'");
+    fail(k, "expected a directive name after '#', found " + describe(k));
+  }
+  switch (k.kw()) {
+    case Kw::k_declare:
+      do_declare(k, false);
+      return;
+    case Kw::k_local:
+      do_declare(k, true);
+      return;
+    case Kw::k_undef: {
+      Token n = raw_next();
+      if (n.kind != Tok::Ident)
+        fail(n, "expected an identifier after #undef, found " + describe(n));
+      if (!undef(n.index)) warn(n, "#undef of '" + ident_name(n) + "', which is not defined");
+      return;
+    }
+    case Kw::k_include: {
+      std::string name = parse_string();
+      open_include(k, name);
+      return;
+    }
+    case Kw::k_if: {
+      double c = parse_paren_condition();
+      do_if(k, c);
+      return;
+    }
+    case Kw::k_ifdef:
+    case Kw::k_ifndef: {
+      expect(Sym::LParen, ("after #" + std::string(keyword_name(k.kw()))).c_str());
+      Token n = raw_next();
+      bool defined;
+      if (n.kind == Tok::Ident)
+        defined = lookup(n.index) != nullptr;
+      else if (n.kind == Tok::Keyword)
+        defined = false;
+      else
+        fail(n, "expected an identifier, found " + describe(n));
+      if (!accept_raw(Sym::RParen)) {
+        Token t = next();
+        fail(t, "expected ')', found " + describe(t));
+      }
+      do_if(k, (k.kw() == Kw::k_ifdef) == defined ? 1.0 : 0.0);
+      return;
+    }
+    case Kw::k_else:
+    case Kw::k_elseif:
+      do_else(k);
+      return;
+    case Kw::k_end:
+      do_end(k);
+      return;
+    case Kw::k_while: {
+      Position p = pos_;
+      do_while(k, p);
+      return;
+    }
+    case Kw::k_for:
+      do_for(k);
+      return;
+    case Kw::k_macro:
+      do_macro(k);
+      return;
+    case Kw::k_version: {
+      double v = parse_float();
+      accept(Sym::Semicolon);
+      scene_.language_version = v;
+      scene_.version_set = true;
+      return;
+    }
+    case Kw::k_debug: {
+      std::string s = parse_string();
+      if (options_.debug_stream) options_.debug_stream(s);
+      return;
+    }
+    case Kw::k_warning: {
+      std::string s = parse_string();
+      warn(k, s);
+      return;
+    }
+    case Kw::k_error: {
+      std::string s = parse_string();
+      fail(k, "#error: " + s);
+    }
+    case Kw::k_switch:
+    case Kw::k_case:
+    case Kw::k_range:
+    case Kw::k_break:
+    case Kw::k_default:
+    case Kw::k_fopen:
+    case Kw::k_fclose:
+    case Kw::k_read:
+    case Kw::k_write:
+    case Kw::k_render:
+    case Kw::k_statistics:
+      not_supported(k, "the directive #" + std::string(keyword_name(k.kw())));
+    default:
+      fail(k, "'#" + std::string(keyword_name(k.kw())) + "' is not a directive");
+  }
+}
+
+void Interpreter::do_declare(const Token& kw, bool local) {
+  Token n = raw_next();
+  if (n.kind == Tok::Keyword)
+    fail(n, "cannot declare '" + std::string(keyword_name(n.kw())) + "': it is a reserved word");
+  if (n.kind != Tok::Ident) fail(n, "expected an identifier to declare, found " + describe(n));
+  if (accept_raw(Sym::LBracket)) not_supported(n, "assigning to an array element");
+  expect(Sym::Equal, ("after '" + ident_name(n) + "'").c_str());
+  Value v = parse_rvalue();
+  if (v.is_numeric() || v.type == ValueType::String) {
+    if (!accept(Sym::Semicolon))
+      warn(n, "a #declare of a float, vector, colour or string should end with ';'");
+  } else {
+    accept_raw(Sym::Semicolon);
+  }
+  declare(n.index, std::move(v), local);
+}
+
+// Skips tokens (running nothing) to the #end, #else or #elseif that closes the current block.
+Interpreter::SkipStop Interpreter::skip_until(const Token& opener, bool stop_at_else) {
+  int depth = 0;
+  const auto& toks = files_[pos_.file].lexed.tokens;
+  for (;;) {
+    const Token& t = toks[pos_.index];
+    if (t.kind == Tok::End)
+      fail(opener, "#" + std::string(keyword_name(opener.kw())) +
+                       " has no matching #end before the end of the file");
+    ++pos_.index;
+    if (!t.is(Sym::Hash)) continue;
+    const Token& k = toks[pos_.index];
+    if (k.kind != Tok::Keyword) continue;
+    switch (k.kw()) {
+      case Kw::k_if:
+      case Kw::k_ifdef:
+      case Kw::k_ifndef:
+      case Kw::k_while:
+      case Kw::k_for:
+      case Kw::k_switch:
+      case Kw::k_macro:
+        ++depth;
+        break;
+      case Kw::k_end:
+        if (depth == 0) {
+          ++pos_.index;
+          return SkipStop::End;
+        }
+        --depth;
+        break;
+      case Kw::k_else:
+        if (depth == 0 && stop_at_else) {
+          ++pos_.index;
+          return SkipStop::Else;
+        }
+        break;
+      case Kw::k_elseif:
+        if (depth == 0 && stop_at_else) {
+          ++pos_.index;
+          return SkipStop::Elseif;
+        }
+        break;
+      default:
+        break;
+    }
+  }
+}
+
+void Interpreter::do_if(const Token& kw, double cond) {
+  for (;;) {
+    if (cond != 0.0) {
+      frames_.push_back(Frame{FrameKind::If, pos_, kw});
+      return;
+    }
+    SkipStop s = skip_until(kw, true);
+    if (s == SkipStop::End) return;
+    if (s == SkipStop::Else) {
+      frames_.push_back(Frame{FrameKind::Else, pos_, kw});
+      return;
+    }
+    cond = parse_paren_condition();
+  }
+}
+
+void Interpreter::do_else(const Token& kw) {
+  if (frames_.empty() || frames_.back().kind != FrameKind::If)
+    fail(kw, "#" + std::string(keyword_name(kw.kw())) + " without a matching #if");
+  Token opener = frames_.back().at;
+  frames_.pop_back();
+  skip_until(opener, false);
+}
+
+void Interpreter::do_while(const Token& kw, Position cond_pos) {
+  pos_ = cond_pos;
+  ungot_ = false;
+  double c = parse_paren_condition();
+  if (c != 0.0) {
+    frames_.push_back(Frame{FrameKind::While, cond_pos, kw});
+    return;
+  }
+  skip_until(kw, false);
+}
+
+void Interpreter::do_for(const Token& kw) {
+  expect(Sym::LParen, "after #for");
+  Token n = raw_next();
+  if (n.kind != Tok::Ident) fail(n, "expected the loop variable of #for, found " + describe(n));
+  expect(Sym::Comma, "after the #for variable");
+  double start = parse_float();
+  expect(Sym::Comma, "after the #for start value");
+  double end = parse_float();
+  double step = 1;
+  if (accept(Sym::Comma)) step = parse_float();
+  if (!accept_raw(Sym::RParen)) {
+    Token t = next();
+    fail(t, "expected ')' to end #for, found " + describe(t));
+  }
+  if (step == 0) fail(kw, "#for step must not be 0");
+  declare(n.index, Value::number(start), false);
+  if ((step > 0 && start > end) || (step < 0 && start < end)) {
+    skip_until(kw, false);
+    return;
+  }
+  Frame f{FrameKind::For, pos_, kw, n.index, end, step};
+  frames_.push_back(f);
+}
+
+void Interpreter::do_end(const Token& kw) {
+  if (frames_.empty()) fail(kw, "#end without a matching #if, #while, #for or #macro");
+  Frame f = frames_.back();
+  switch (f.kind) {
+    case FrameKind::If:
+    case FrameKind::Else:
+      frames_.pop_back();
+      return;
+    case FrameKind::While:
+      frames_.pop_back();
+      do_while(f.at, f.pos);
+      return;
+    case FrameKind::For: {
+      Value* v = lookup(f.name);
+      if (!v || v->type != ValueType::Float)
+        fail(f.at, "the #for variable '" + interner_.name(f.name) + "' is no longer a float");
+      double next_value = v->v[0] + f.step;
+      v->v[0] = next_value;
+      if ((f.step > 0 && next_value <= f.end) || (f.step < 0 && next_value >= f.end)) {
+        pos_ = f.pos;
+        ungot_ = false;
+      } else {
+        frames_.pop_back();
+      }
+      return;
+    }
+    case FrameKind::Macro:
+      if (f.scope) pop_scope();
+      frames_.pop_back();
+      --macro_depth_;
+      pos_ = f.pos;
+      return;
+    case FrameKind::Include:
+      fail(kw, "#end without a matching #if, #while, #for or #macro");
+  }
+}
+
+void Interpreter::do_macro(const Token& kw) {
+  Token n = raw_next();
+  if (n.kind == Tok::Keyword)
+    fail(n,
+         "cannot name a macro '" + std::string(keyword_name(n.kw())) + "': it is a reserved word");
+  if (n.kind != Tok::Ident) fail(n, "expected the macro's name, found " + describe(n));
+  auto m = std::make_shared<Macro>();
+  m->name = n.index;
+  m->where = where(n);
+  Token t = raw_next();
+  if (!t.is(Sym::LParen)) fail(t, "expected '(' after the macro name, found " + describe(t));
+  for (;;) {
+    Token p = raw_next();
+    if (p.is(Sym::RParen)) break;
+    bool optional = false;
+    if (p.is(Kw::k_optional)) {
+      optional = true;
+      p = raw_next();
+    }
+    if (p.kind != Tok::Ident) fail(p, "expected a parameter name, found " + describe(p));
+    m->params.push_back(p.index);
+    m->optional.push_back(optional);
+    Token c = raw_next();
+    if (c.is(Sym::RParen)) break;
+    if (!c.is(Sym::Comma))
+      fail(c, "expected ',' or ')' in the parameter list, found " + describe(c));
+  }
+  m->file = pos_.file;
+  m->body_index = pos_.index;
+  skip_until(kw, false);
+  declare(n.index, Value::of<Macro>(ValueType::Macro, m), false);
+}
+
+}  // namespace strale::sdl

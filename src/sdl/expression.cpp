@@ -1,0 +1,476 @@
+// The expression evaluator, with POV-Ray 3.7's grammar: outside parentheses an expression has only
+// + - * / and unary operators; inside ( ) also comparisons, then & and | (one level, left to
+// right), then ?: lowest. Postfix component access binds tightest.
+#include "sdl/expression.h"
+
+#include <cmath>
+
+#include "sdl/functions.h"
+#include "sdl/interpreter.h"
+
+namespace strale::sdl {
+
+const char* value_type_name(ValueType t) {
+  switch (t) {
+    case ValueType::None:
+      return "nothing";
+    case ValueType::Float:
+      return "float";
+    case ValueType::Vector:
+      return "vector";
+    case ValueType::Color:
+      return "colour";
+    case ValueType::String:
+      return "string";
+    case ValueType::Object:
+      return "object";
+    case ValueType::Light:
+      return "light source";
+    case ValueType::Pigment:
+      return "pigment";
+    case ValueType::Finish:
+      return "finish";
+    case ValueType::Texture:
+      return "texture";
+    case ValueType::Interior:
+      return "interior";
+    case ValueType::Camera:
+      return "camera";
+    case ValueType::Transform:
+      return "transform";
+    case ValueType::Macro:
+      return "macro";
+  }
+  return "?";
+}
+
+Value make_vector(int dim, const double* c) {
+  Value r;
+  r.type = dim == 1 ? ValueType::Float : ValueType::Vector;
+  r.dim = dim;
+  for (int i = 0; i < dim; ++i) r.v[i] = c[i];
+  return r;
+}
+
+static void widen(Value& a, int dim) {
+  if (a.dim == dim) return;
+  if (a.dim == 1) {
+    for (int i = 1; i < dim; ++i) a.v[i] = a.v[0];
+  } else {
+    for (int i = a.dim; i < dim; ++i) a.v[i] = 0;
+  }
+  a.dim = dim;
+}
+
+void promote(Value& a, Value& b) {
+  bool color = a.type == ValueType::Color || b.type == ValueType::Color;
+  int dim = color ? 5 : std::max(a.dim, b.dim);
+  widen(a, dim);
+  widen(b, dim);
+  ValueType t = color ? ValueType::Color : (dim == 1 ? ValueType::Float : ValueType::Vector);
+  a.type = b.type = t;
+}
+
+scene::Color to_color(const Value& v) {
+  if (v.dim == 1) return {v.v[0], v.v[0], v.v[0], v.v[0], v.v[0]};
+  double c[5] = {0, 0, 0, 0, 0};
+  for (int i = 0; i < v.dim && i < 5; ++i) c[i] = v.v[i];
+  return {c[0], c[1], c[2], c[3], c[4]};
+}
+
+namespace {
+
+struct Evaluator {
+  Interpreter& in;
+
+  Value need_numeric(Value v, const Token& at, const char* op) {
+    if (!v.is_numeric())
+      in.fail(at, std::string("cannot use a ") + value_type_name(v.type) + " with '" + op + "'");
+    return v;
+  }
+
+  Value conditional() {
+    Value c = logical();
+    Token q = in.next();
+    if (!q.is(Sym::Question)) {
+      in.unget();
+      return c;
+    }
+    if (c.type != ValueType::Float) in.fail(q, "the condition before '?' must be a float");
+    Value a = conditional();
+    in.expect(Sym::Colon, "in the conditional expression");
+    Value b = conditional();
+    return c.v[0] != 0.0 ? a : b;
+  }
+
+  template <class Next, class Op>
+  Value binary_loop(Next next_level, Sym s1, Sym s2, const char* name, Op op) {
+    Value l = (this->*next_level)();
+    for (;;) {
+      Token t = in.next();
+      bool m1 = t.is(s1), m2 = t.is(s2);
+      if (!m1 && !m2) {
+        in.unget();
+        return l;
+      }
+      need_numeric(l, t, name);
+      Value r = need_numeric((this->*next_level)(), t, name);
+      promote(l, r);
+      for (int i = 0; i < l.dim; ++i) l.v[i] = op(m1, l.v[i], r.v[i]);
+    }
+  }
+
+  Value logical() {
+    return binary_loop(&Evaluator::comparison, Sym::Amp, Sym::Bar, "& or |",
+                       [](bool is_and, double a, double b) {
+                         return (is_and ? (a != 0 && b != 0) : (a != 0 || b != 0)) ? 1.0 : 0.0;
+                       });
+  }
+
+  Value comparison() {
+    Value l = additive();
+    for (;;) {
+      Token t = in.next();
+      int op = -1;
+      if (t.kind == Tok::Symbol) {
+        switch (t.sym()) {
+          case Sym::Less:
+            op = 0;
+            break;
+          case Sym::LessEq:
+            op = 1;
+            break;
+          case Sym::Equal:
+            op = 2;
+            break;
+          case Sym::NotEq:
+            op = 3;
+            break;
+          case Sym::GreaterEq:
+            op = 4;
+            break;
+          case Sym::Greater:
+            op = 5;
+            break;
+          default:
+            break;
+        }
+      }
+      if (op < 0) {
+        in.unget();
+        return l;
+      }
+      need_numeric(l, t, "comparison");
+      Value r = need_numeric(additive(), t, "comparison");
+      promote(l, r);
+      for (int i = 0; i < l.dim; ++i) {
+        double a = l.v[i], b = r.v[i];
+        bool res = op == 0   ? a < b
+                   : op == 1 ? a <= b
+                   : op == 2 ? a == b
+                   : op == 3 ? a != b
+                   : op == 4 ? a >= b
+                             : a > b;
+        l.v[i] = res ? 1.0 : 0.0;
+      }
+    }
+  }
+
+  Value additive() {
+    return binary_loop(&Evaluator::multiplicative, Sym::Plus, Sym::Minus, "+ or -",
+                       [](bool plus, double a, double b) { return plus ? a + b : a - b; });
+  }
+  Value multiplicative() {
+    return binary_loop(&Evaluator::unary, Sym::Star, Sym::Slash, "* or /",
+                       [](bool mul, double a, double b) { return mul ? a * b : a / b; });
+  }
+
+  Value unary() {
+    Token t = in.next();
+    NestGuard guard(in, t);
+    if (t.is(Sym::Minus) || t.is(Sym::Plus) || t.is(Sym::Bang)) {
+      Value v = need_numeric(unary(), t, t.is(Sym::Bang) ? "!" : "unary - or +");
+      for (int i = 0; i < v.dim; ++i)
+        v.v[i] = t.is(Sym::Minus)  ? -v.v[i]
+                 : t.is(Sym::Bang) ? (v.v[i] == 0.0 ? 1.0 : 0.0)
+                                   : v.v[i];
+      return v;
+    }
+    in.unget();
+    return postfix();
+  }
+
+  Value postfix() {
+    Value v = primary();
+    while (in.accept(Sym::Dot)) {
+      Token c = in.next();
+      int index = -1;
+      if (c.kind == Tok::Keyword) {
+        switch (c.kw()) {
+          case Kw::k_x:
+          case Kw::k_u:
+          case Kw::k_red:
+            index = 0;
+            break;
+          case Kw::k_y:
+          case Kw::k_v:
+          case Kw::k_green:
+            index = 1;
+            break;
+          case Kw::k_z:
+          case Kw::k_blue:
+            index = 2;
+            break;
+          case Kw::k_t:
+          case Kw::k_filter:
+            index = 3;
+            break;
+          case Kw::k_transmit:
+            index = 4;
+            break;
+          case Kw::k_gray: {
+            if (!v.is_numeric() || v.dim < 3) in.fail(c, ".gray needs a colour");
+            return Value::number(0.297 * v.v[0] + 0.589 * v.v[1] + 0.114 * v.v[2]);
+          }
+          default:
+            break;
+        }
+      }
+      if (index < 0)
+        in.fail(c,
+                "expected a component name (x, y, z, t, u, v, red, green, blue, filter, transmit, "
+                "gray) after '.', found " +
+                    in.describe(c));
+      if (!v.is_numeric() || v.dim == 1)
+        in.fail(c, std::string("cannot take a component of a ") + value_type_name(v.type));
+      if (index >= v.dim)
+        in.fail(c, "component '." + std::string(keyword_name(c.kw())) + "' is out of range for a " +
+                       std::to_string(v.dim) + "-component vector");
+      v = Value::number(v.v[index]);
+    }
+    return v;
+  }
+
+  Value vector_literal(const Token& open) {
+    double c[5];
+    int n = 0;
+    for (;;) {
+      Token at = in.peek();
+      Value e = additive();
+      if (e.type != ValueType::Float)
+        in.fail(at, std::string("a vector component must be a float, not a ") +
+                        value_type_name(e.type));
+      if (n == 5) in.fail(at, "a vector has at most 5 components");
+      c[n++] = e.v[0];
+      Token t = in.next();
+      if (t.is(Sym::Greater)) break;
+      if (!t.is(Sym::Comma))
+        in.fail(t, "expected ',' or '>' in the vector, found " + in.describe(t));
+    }
+    if (n < 2) in.fail(open, "a vector needs at least 2 components");
+    return make_vector(n, c);
+  }
+
+  Value primary() {
+    Token t = in.next();
+    switch (t.kind) {
+      case Tok::Number:
+        return Value::number(t.number);
+      case Tok::String:
+        return Value::string(in.string_of(t));
+      case Tok::Symbol:
+        if (t.is(Sym::LParen)) {
+          Value v = conditional();
+          in.expect(Sym::RParen, "to close '('");
+          return v;
+        }
+        if (t.is(Sym::Less)) return vector_literal(t);
+        break;
+      case Tok::Ident: {
+        Value* v = in.lookup(t.index);
+        if (!v) in.fail(t, "undeclared identifier '" + in.ident_name(t) + "'");
+        if (!v->is_numeric() && v->type != ValueType::String)
+          in.fail(t, "'" + in.ident_name(t) + "' is a " + value_type_name(v->type) +
+                         " identifier; a float, vector, colour or string is expected here");
+        return *v;
+      }
+      case Tok::Keyword: {
+        Value out;
+        if (builtin_value(in, t, out)) return out;
+        break;
+      }
+      case Tok::End:
+        in.fail(t, "expected an expression, found the end of the file");
+    }
+    in.fail(t, "expected a float, vector, colour or string expression, found " + in.describe(t));
+  }
+};
+
+}  // namespace
+
+double Interpreter::parse_vector_component() {
+  Token at = peek();
+  Evaluator e{*this};
+  Value v = e.additive();
+  if (v.type != ValueType::Float)
+    fail(at, std::string("expected a float, found a ") + value_type_name(v.type));
+  return v.v[0];
+}
+
+Value Interpreter::parse_additive() {
+  Evaluator e{*this};
+  return e.additive();
+}
+
+Value Interpreter::parse_expression() {
+  Evaluator e{*this};
+  return e.additive();
+}
+
+Value Interpreter::parse_full_expression() {
+  Evaluator e{*this};
+  return e.conditional();
+}
+
+double Interpreter::parse_float() {
+  Token at = peek();
+  Value v = parse_expression();
+  if (v.type != ValueType::Float)
+    fail(at, std::string("expected a float, found a ") + value_type_name(v.type));
+  return v.v[0];
+}
+
+double Interpreter::parse_float_after_comma() {
+  accept(Sym::Comma);
+  return parse_float();
+}
+
+scene::Vec3 Interpreter::parse_vector() {
+  Token at = peek();
+  Value v = parse_expression();
+  if (!v.is_numeric())
+    fail(at, std::string("expected a vector, found a ") + value_type_name(v.type));
+  if (v.dim == 1) return {v.v[0], v.v[0], v.v[0]};
+  if (v.dim == 2) return {v.v[0], v.v[1], 0};
+  return {v.v[0], v.v[1], v.v[2]};
+}
+
+scene::Vec2 Interpreter::parse_vector2() {
+  Token at = peek();
+  Value v = parse_expression();
+  if (!v.is_numeric())
+    fail(at, std::string("expected a 2-D vector, found a ") + value_type_name(v.type));
+  if (v.dim == 1) return {v.v[0], v.v[0]};
+  return {v.v[0], v.v[1]};
+}
+
+scene::Color Interpreter::parse_color() {
+  Token at = peek();
+  Value v = parse_expression();
+  if (!v.is_numeric())
+    fail(at, std::string("expected a colour, found a ") + value_type_name(v.type));
+  scene::Color c = to_color(v);
+  apply_color_modifiers(*this, c);
+  return c;
+}
+
+// Strings have no operators, so a string is read without looking past its end (an #include
+// name must not pull the next token from the including file).
+std::string Interpreter::parse_string() {
+  Token at = next();
+  Value v;
+  if (at.kind == Tok::String) return string_of(at);
+  if (at.kind == Tok::Ident) {
+    Value* p = lookup(at.index);
+    if (!p) fail(at, "undeclared identifier '" + ident_name(at) + "'");
+    v = *p;
+  } else if (at.kind == Tok::Keyword && builtin_value(*this, at, v)) {
+  } else {
+    fail(at, "expected a string, found " + describe(at));
+  }
+  if (v.type != ValueType::String)
+    fail(at, std::string("expected a string, found a ") + value_type_name(v.type));
+  return v.str();
+}
+
+bool Interpreter::starts_float(const Token& t) {
+  switch (t.kind) {
+    case Tok::Number:
+      return true;
+    case Tok::Symbol:
+      return t.is(Sym::LParen) || t.is(Sym::Minus) || t.is(Sym::Plus) || t.is(Sym::Bang);
+    case Tok::Ident: {
+      Value* v = lookup(t.index);
+      return v && v->type == ValueType::Float;
+    }
+    case Tok::Keyword:
+      return is_float_keyword(t.kw());
+    default:
+      return false;
+  }
+}
+
+double Interpreter::parse_float_optional(double absent) {
+  Token t = peek();
+  if (!starts_float(t)) return absent;
+  return parse_float();
+}
+
+bool Interpreter::parse_bool_optional() {
+  return parse_float_optional(1.0) != 0.0;
+}
+
+Value Interpreter::parse_rvalue() {
+  Token t = peek();
+  if (t.kind == Tok::Ident) {
+    Value* v = lookup(t.index);
+    if (v && !v->is_numeric() && v->type != ValueType::String && v->type != ValueType::Macro) {
+      next();
+      return *v;
+    }
+  }
+  if (t.kind == Tok::Keyword) {
+    next();
+    if (is_object_start(t)) return parse_object(t);
+    switch (t.kw()) {
+      case Kw::k_pigment:
+        return Value::of(ValueType::Pigment, parse_pigment(t));
+      case Kw::k_finish:
+        return Value::of(ValueType::Finish, parse_finish(t));
+      case Kw::k_texture:
+        return Value::of(ValueType::Texture, parse_texture(t));
+      case Kw::k_interior:
+        return Value::of(ValueType::Interior, parse_interior(t));
+      case Kw::k_camera:
+        return Value::of(ValueType::Camera, parse_camera(t));
+      case Kw::k_transform: {
+        auto tr = std::make_shared<const scene::Transform>(parse_transform_block());
+        return Value::of(ValueType::Transform, tr);
+      }
+      case Kw::k_array:
+      case Kw::k_function:
+      case Kw::k_spline:
+      case Kw::k_normal:
+      case Kw::k_material:
+      case Kw::k_media:
+      case Kw::k_density:
+      case Kw::k_color_map:
+      case Kw::k_colour_map:
+      case Kw::k_pigment_map:
+      case Kw::k_normal_map:
+      case Kw::k_texture_map:
+      case Kw::k_slope_map:
+      case Kw::k_density_map:
+      case Kw::k_fog:
+      case Kw::k_rainbow:
+      case Kw::k_sky_sphere:
+        not_supported(t, "declaring a '" + std::string(keyword_name(t.kw())) + "'");
+      default:
+        break;
+    }
+    unget();
+  }
+  return parse_expression();
+}
+
+}  // namespace strale::sdl

@@ -1,0 +1,16 @@
+// Arithmetic on numeric values with POV-Ray's promotion rules, shared by the evaluator and the
+// built-in functions.
+#pragma once
+
+#include "sdl/value.h"
+
+namespace strale::sdl {
+
+// Promotes both operands to the larger component count (a float fills every component, a shorter
+// vector is padded with zeros); a colour operand makes the result a colour.
+void promote(Value& a, Value& b);
+Value make_vector(int dim, const double* c);
+scene::Color to_color(
+    const Value& v);  // a float fills all five channels; vectors fill r,g,b[,f[,t]]
+
+}  // namespace strale::sdl

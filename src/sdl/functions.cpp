@@ -1,0 +1,621 @@
+// Built-in constants, float/vector/string functions and colour keywords.
+#include "sdl/functions.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "sdl/expression.h"
+
+namespace strale::sdl {
+
+namespace {
+
+constexpr double kPi = 3.1415926535897932384626;
+
+double srgb_to_linear(double c) {
+  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+
+struct Args {
+  Interpreter& in;
+  const Token& fn;
+  bool first = true;
+
+  void open() {
+    in.expect(Sym::LParen, ("after '" + std::string(keyword_name(fn.kw())) + "'").c_str());
+  }
+  void comma() {
+    if (!first)
+      in.expect(Sym::Comma,
+                ("between the arguments of '" + std::string(keyword_name(fn.kw())) + "'").c_str());
+    first = false;
+  }
+  double f() {
+    comma();
+    return in.parse_float();
+  }
+  Value num() {
+    comma();
+    Token at = in.peek();
+    Value v = in.parse_expression();
+    if (!v.is_numeric())
+      in.fail(at, "expected a number, found a " + std::string(value_type_name(v.type)));
+    return v;
+  }
+  scene::Vec3 vec() {
+    comma();
+    return in.parse_vector();
+  }
+  std::string s() {
+    comma();
+    return in.parse_string();
+  }
+  void close() {
+    in.expect(Sym::RParen,
+              ("to end the arguments of '" + std::string(keyword_name(fn.kw())) + "'").c_str());
+  }
+};
+
+Value vec_value(const scene::Vec3& v) {
+  return Value::vector(v);
+}
+
+scene::Vec3 rotate_xyz(scene::Vec3 p, const scene::Vec3& deg) {
+  return scene::Transform::rotate(deg).vector(p);
+}
+
+// POV-Ray's str(): width L (negative pads with zeros), precision P (negative: default 6 digits).
+std::string format_float(double v, int width, int precision) {
+  char fmt[32], buf[512];
+  bool zero = width < 0;
+  int w = std::min(std::abs(width), 200);
+  if (precision < 0) precision = 6;
+  precision = std::min(precision, 100);
+  std::snprintf(fmt, sizeof fmt, zero ? "%%0%d.%df" : "%%%d.%df", w, precision);
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
+
+Value color_value(const scene::Color& c) {
+  return Value::color(c);
+}
+
+Value rgb_family(Interpreter& in, Kw k, const Token& at) {
+  Value v = in.parse_additive();
+  if (!v.is_numeric())
+    in.fail(at, "expected a vector after '" + std::string(keyword_name(k)) + "'");
+  auto comp = [&](int i) { return v.dim == 1 ? v.v[0] : (i < v.dim ? v.v[i] : 0.0); };
+  scene::Color c{comp(0), comp(1), comp(2)};
+  switch (k) {
+    case Kw::k_rgbf:
+    case Kw::k_srgbf:
+      c.f = comp(3);
+      break;
+    case Kw::k_rgbt:
+    case Kw::k_srgbt:
+      c.t = comp(3);
+      break;
+    case Kw::k_rgbft:
+    case Kw::k_srgbft:
+      c.f = comp(3), c.t = comp(4);
+      break;
+    default:
+      break;
+  }
+  if (k == Kw::k_srgb || k == Kw::k_srgbf || k == Kw::k_srgbt || k == Kw::k_srgbft) {
+    c.r = srgb_to_linear(c.r);
+    c.g = srgb_to_linear(c.g);
+    c.b = srgb_to_linear(c.b);
+  }
+  apply_color_modifiers(in, c);
+  return color_value(c);
+}
+
+}  // namespace
+
+void apply_color_modifiers(Interpreter& in, scene::Color& c) {
+  for (;;) {
+    Token t = in.next();
+    if (t.kind != Tok::Keyword) {
+      in.unget();
+      return;
+    }
+    switch (t.kw()) {
+      case Kw::k_red:
+        c.r = in.parse_float();
+        break;
+      case Kw::k_green:
+        c.g = in.parse_float();
+        break;
+      case Kw::k_blue:
+        c.b = in.parse_float();
+        break;
+      case Kw::k_filter:
+        c.f = in.parse_float();
+        break;
+      case Kw::k_transmit:
+        c.t = in.parse_float();
+        break;
+      default:
+        in.unget();
+        return;
+    }
+  }
+}
+
+bool is_float_keyword(Kw k) {
+  switch (k) {
+    case Kw::k_abs:
+    case Kw::k_acos:
+    case Kw::k_acosh:
+    case Kw::k_asin:
+    case Kw::k_asinh:
+    case Kw::k_atan:
+    case Kw::k_atan2:
+    case Kw::k_atanh:
+    case Kw::k_ceil:
+    case Kw::k_cos:
+    case Kw::k_cosh:
+    case Kw::k_degrees:
+    case Kw::k_div:
+    case Kw::k_exp:
+    case Kw::k_floor:
+    case Kw::k_int:
+    case Kw::k_ln:
+    case Kw::k_log:
+    case Kw::k_max:
+    case Kw::k_min:
+    case Kw::k_mod:
+    case Kw::k_pow:
+    case Kw::k_radians:
+    case Kw::k_sin:
+    case Kw::k_sinh:
+    case Kw::k_sqrt:
+    case Kw::k_tan:
+    case Kw::k_tanh:
+    case Kw::k_vdot:
+    case Kw::k_vlength:
+    case Kw::k_strlen:
+    case Kw::k_strcmp:
+    case Kw::k_val:
+    case Kw::k_asc:
+    case Kw::k_select:
+    case Kw::k_defined:
+    case Kw::k_file_exists:
+    case Kw::k_bitwise_and:
+    case Kw::k_bitwise_or:
+    case Kw::k_bitwise_xor:
+    case Kw::k_pi:
+    case Kw::k_true:
+    case Kw::k_false:
+    case Kw::k_yes:
+    case Kw::k_no:
+    case Kw::k_on:
+    case Kw::k_off:
+    case Kw::k_clock:
+    case Kw::k_clock_delta:
+    case Kw::k_clock_on:
+    case Kw::k_initial_clock:
+    case Kw::k_final_clock:
+    case Kw::k_initial_frame:
+    case Kw::k_final_frame:
+    case Kw::k_frame_number:
+    case Kw::k_image_width:
+    case Kw::k_image_height:
+    case Kw::k_version:
+    case Kw::k_rand:
+    case Kw::k_seed:
+      return true;
+    default:
+      return false;
+  }
+}
+
+bool builtin_value(Interpreter& in, const Token& t, Value& out) {
+  const ParseOptions& o = in.options_;
+  Args a{in, t};
+  auto math1 = [&](double (*fn)(double)) {
+    a.open();
+    double x = a.f();
+    a.close();
+    out = Value::number(fn(x));
+    return true;
+  };
+  switch (t.kw()) {
+    // ---- constants
+    case Kw::k_pi:
+      out = Value::number(kPi);
+      return true;
+    case Kw::k_true:
+    case Kw::k_yes:
+    case Kw::k_on:
+      out = Value::number(1);
+      return true;
+    case Kw::k_false:
+    case Kw::k_no:
+    case Kw::k_off:
+      out = Value::number(0);
+      return true;
+    case Kw::k_x:
+      out = vec_value({1, 0, 0});
+      return true;
+    case Kw::k_y:
+      out = vec_value({0, 1, 0});
+      return true;
+    case Kw::k_z:
+      out = vec_value({0, 0, 1});
+      return true;
+    case Kw::k_t: {
+      double c[4] = {0, 0, 0, 1};
+      out = make_vector(4, c);
+      return true;
+    }
+    case Kw::k_u: {
+      double c[2] = {1, 0};
+      out = make_vector(2, c);
+      return true;
+    }
+    case Kw::k_v: {
+      double c[2] = {0, 1};
+      out = make_vector(2, c);
+      return true;
+    }
+    case Kw::k_clock:
+      out = Value::number(o.clock);
+      return true;
+    case Kw::k_clock_delta:
+      out = Value::number(1);
+      return true;
+    case Kw::k_clock_on:
+      out = Value::number(0);
+      return true;
+    case Kw::k_initial_clock:
+      out = Value::number(0);
+      return true;
+    case Kw::k_final_clock:
+      out = Value::number(1);
+      return true;
+    case Kw::k_initial_frame:
+      out = Value::number(1);
+      return true;
+    case Kw::k_final_frame:
+      out = Value::number(1);
+      return true;
+    case Kw::k_frame_number:
+      out = Value::number(0);
+      return true;
+    case Kw::k_image_width:
+      out = Value::number(o.image_width);
+      return true;
+    case Kw::k_image_height:
+      out = Value::number(o.image_height);
+      return true;
+    case Kw::k_version:
+      out = Value::number(in.scene_.language_version);
+      return true;
+    case Kw::k_input_file_name:
+      out = Value::string(*in.files_[0].name);
+      return true;
+
+    // ---- float functions of one argument
+    case Kw::k_abs:
+      return math1([](double x) { return std::fabs(x); });
+    case Kw::k_acos:
+      return math1([](double x) { return std::acos(x); });
+    case Kw::k_acosh:
+      return math1([](double x) { return std::acosh(x); });
+    case Kw::k_asin:
+      return math1([](double x) { return std::asin(x); });
+    case Kw::k_asinh:
+      return math1([](double x) { return std::asinh(x); });
+    case Kw::k_atan:
+      return math1([](double x) { return std::atan(x); });
+    case Kw::k_atanh:
+      return math1([](double x) { return std::atanh(x); });
+    case Kw::k_ceil:
+      return math1([](double x) { return std::ceil(x); });
+    case Kw::k_cos:
+      return math1([](double x) { return std::cos(x); });
+    case Kw::k_cosh:
+      return math1([](double x) { return std::cosh(x); });
+    case Kw::k_degrees:
+      return math1([](double x) { return x * 180.0 / kPi; });
+    case Kw::k_radians:
+      return math1([](double x) { return x * kPi / 180.0; });
+    case Kw::k_exp:
+      return math1([](double x) { return std::exp(x); });
+    case Kw::k_floor:
+      return math1([](double x) { return std::floor(x); });
+    case Kw::k_int:
+      return math1([](double x) { return std::trunc(x); });
+    case Kw::k_ln:
+      return math1([](double x) { return std::log(x); });
+    case Kw::k_log:
+      return math1([](double x) { return std::log10(x); });
+    case Kw::k_sin:
+      return math1([](double x) { return std::sin(x); });
+    case Kw::k_sinh:
+      return math1([](double x) { return std::sinh(x); });
+    case Kw::k_sqrt:
+      return math1([](double x) { return std::sqrt(x); });
+    case Kw::k_tan:
+      return math1([](double x) { return std::tan(x); });
+    case Kw::k_tanh:
+      return math1([](double x) { return std::tanh(x); });
+
+    // ---- float functions of several arguments
+    case Kw::k_atan2:
+    case Kw::k_pow:
+    case Kw::k_mod:
+    case Kw::k_div:
+    case Kw::k_bitwise_and:
+    case Kw::k_bitwise_or:
+    case Kw::k_bitwise_xor: {
+      a.open();
+      double p = a.f(), q = a.f();
+      a.close();
+      double r = 0;
+      switch (t.kw()) {
+        case Kw::k_atan2:
+          r = std::atan2(p, q);
+          break;
+        case Kw::k_pow:
+          r = std::pow(p, q);
+          break;
+        case Kw::k_mod:
+          r = std::fmod(p, q);
+          break;
+        case Kw::k_div:
+          r = std::trunc(p / q);
+          break;
+        case Kw::k_bitwise_and:
+          r = double(static_cast<long long>(p) & static_cast<long long>(q));
+          break;
+        case Kw::k_bitwise_or:
+          r = double(static_cast<long long>(p) | static_cast<long long>(q));
+          break;
+        default:
+          r = double(static_cast<long long>(p) ^ static_cast<long long>(q));
+          break;
+      }
+      out = Value::number(r);
+      return true;
+    }
+    case Kw::k_min:
+    case Kw::k_max: {
+      a.open();
+      double r = a.f();
+      while (in.accept(Sym::Comma)) {
+        double q = in.parse_float();
+        r = t.is(Kw::k_min) ? std::min(r, q) : std::max(r, q);
+      }
+      a.close();
+      out = Value::number(r);
+      return true;
+    }
+    case Kw::k_select: {
+      a.open();
+      double s = a.f(), n = a.f(), z = a.f();
+      bool four = in.accept(Sym::Comma);
+      double p = four ? in.parse_float() : z;
+      a.close();
+      out = Value::number(s < 0 ? n : (four ? (s == 0 ? z : p) : z));
+      return true;
+    }
+    case Kw::k_vdot: {
+      a.open();
+      auto p = a.vec(), q = a.vec();
+      a.close();
+      out = Value::number(math::dot(p, q));
+      return true;
+    }
+    case Kw::k_vlength: {
+      a.open();
+      auto p = a.vec();
+      a.close();
+      out = Value::number(math::length(p));
+      return true;
+    }
+    case Kw::k_vcross: {
+      a.open();
+      auto p = a.vec(), q = a.vec();
+      a.close();
+      out = vec_value(math::cross(p, q));
+      return true;
+    }
+    case Kw::k_vnormalize: {
+      a.open();
+      auto p = a.vec();
+      a.close();
+      if (math::length(p) == 0) in.fail(t, "vnormalize of a zero-length vector");
+      out = vec_value(math::normalize(p));
+      return true;
+    }
+    case Kw::k_vrotate: {
+      a.open();
+      auto p = a.vec(), r = a.vec();
+      a.close();
+      out = vec_value(rotate_xyz(p, r));
+      return true;
+    }
+    case Kw::k_vaxis_rotate: {
+      a.open();
+      auto p = a.vec(), axis = a.vec();
+      double deg = a.f();
+      a.close();
+      out = vec_value(scene::Transform::rotate_axis(axis, deg).vector(p));
+      return true;
+    }
+    case Kw::k_defined: {
+      a.open();
+      Token n = in.next();
+      bool d = n.kind == Tok::Ident ? in.lookup(n.index) != nullptr : false;
+      a.close();
+      out = Value::number(d ? 1 : 0);
+      return true;
+    }
+
+    // ---- string functions
+    case Kw::k_strlen: {
+      a.open();
+      auto s = a.s();
+      a.close();
+      out = Value::number(double(s.size()));
+      return true;
+    }
+    case Kw::k_strcmp: {
+      a.open();
+      auto p = a.s(), q = a.s();
+      a.close();
+      int c = p.compare(q);
+      out = Value::number(c < 0 ? -1 : c > 0 ? 1 : 0);
+      return true;
+    }
+    case Kw::k_val: {
+      a.open();
+      auto s = a.s();
+      a.close();
+      out = Value::number(std::atof(s.c_str()));
+      return true;
+    }
+    case Kw::k_asc: {
+      a.open();
+      auto s = a.s();
+      a.close();
+      out = Value::number(s.empty() ? 0 : static_cast<unsigned char>(s[0]));
+      return true;
+    }
+    case Kw::k_file_exists: {
+      a.open();
+      auto s = a.s();
+      a.close();
+      std::error_code ec;
+      out = Value::number(std::filesystem::exists(s, ec) ? 1 : 0);
+      return true;
+    }
+    case Kw::k_str: {
+      a.open();
+      double v = a.f();
+      int w = static_cast<int>(a.f()), p = static_cast<int>(a.f());
+      a.close();
+      out = Value::string(format_float(v, w, p));
+      return true;
+    }
+    case Kw::k_vstr: {
+      a.open();
+      int n = static_cast<int>(a.f());
+      Value v = a.num();
+      std::string sep = a.s();
+      int w = static_cast<int>(a.f()), p = static_cast<int>(a.f());
+      a.close();
+      if (n < 2 || n > 5) in.fail(t, "vstr needs 2 to 5 components");
+      Value pad = Value::number(0);
+      Value vv = v;
+      if (vv.dim < n) {
+        double c[5] = {0, 0, 0, 0, 0};
+        for (int i = 0; i < 5; ++i) c[i] = i < vv.dim ? vv.v[i] : 0;  // a float is <f,0,0,...>
+        vv = make_vector(5, c);
+      }
+      std::string s;
+      for (int i = 0; i < n; ++i) {
+        if (i) s += sep;
+        s += format_float(vv.v[i], w, p);
+      }
+      out = Value::string(s);
+      return true;
+    }
+    case Kw::k_concat: {
+      a.open();
+      std::string s = a.s();
+      while (in.accept(Sym::Comma)) s += in.parse_string();
+      a.close();
+      out = Value::string(s);
+      return true;
+    }
+    case Kw::k_chr: {
+      a.open();
+      int c = static_cast<int>(a.f());
+      a.close();
+      out = Value::string(std::string(1, static_cast<char>(c)));
+      return true;
+    }
+    case Kw::k_substr: {
+      a.open();
+      std::string s = a.s();
+      int p = static_cast<int>(a.f()), n = static_cast<int>(a.f());
+      a.close();
+      if (p < 1 || n < 0 || p - 1 + n > static_cast<int>(s.size()))
+        in.fail(t, "substr position or length out of range for a string of length " +
+                       std::to_string(s.size()));
+      out = Value::string(s.substr(p - 1, n));
+      return true;
+    }
+    case Kw::k_strupr:
+    case Kw::k_strlwr: {
+      a.open();
+      std::string s = a.s();
+      a.close();
+      for (char& c : s)
+        c = t.is(Kw::k_strupr) ? std::toupper(static_cast<unsigned char>(c))
+                               : std::tolower(static_cast<unsigned char>(c));
+      out = Value::string(s);
+      return true;
+    }
+
+    // ---- colours
+    case Kw::k_rgb:
+    case Kw::k_rgbf:
+    case Kw::k_rgbt:
+    case Kw::k_rgbft:
+    case Kw::k_srgb:
+    case Kw::k_srgbf:
+    case Kw::k_srgbt:
+    case Kw::k_srgbft:
+      out = rgb_family(in, t.kw(), t);
+      return true;
+    case Kw::k_color:
+    case Kw::k_colour: {
+      Token n = in.peek();
+      scene::Color c{0, 0, 0};
+      bool modifier = n.is(Kw::k_red) || n.is(Kw::k_green) || n.is(Kw::k_blue) ||
+                      n.is(Kw::k_filter) || n.is(Kw::k_transmit);
+      if (!modifier) {
+        Value v = in.parse_expression();
+        if (!v.is_numeric()) in.fail(n, "expected a colour after 'color'");
+        c = to_color(v);
+      }
+      apply_color_modifiers(in, c);
+      out = color_value(c);
+      return true;
+    }
+    case Kw::k_red:
+    case Kw::k_green:
+    case Kw::k_blue:
+    case Kw::k_filter:
+    case Kw::k_transmit: {
+      in.unget();
+      scene::Color c{0, 0, 0};
+      apply_color_modifiers(in, c);
+      out = color_value(c);
+      return true;
+    }
+
+    case Kw::k_rand:
+    case Kw::k_seed:
+    case Kw::k_trace:
+    case Kw::k_inside:
+    case Kw::k_min_extent:
+    case Kw::k_max_extent:
+    case Kw::k_vturbulence:
+    case Kw::k_dimension_size:
+    case Kw::k_dimensions:
+    case Kw::k_sum:
+    case Kw::k_prod:
+      in.not_supported(t, "the function '" + std::string(keyword_name(t.kw())) + "'");
+    default:
+      return false;
+  }
+}
+
+}  // namespace strale::sdl

@@ -1,0 +1,166 @@
+// The interpreter: a token stream that runs directives and macro calls as it goes (the POV-Ray
+// model, so directives may appear between any two tokens), and the parsers of every scene item.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+#include "sdl/lexer.h"
+#include "sdl/parse.h"
+#include "sdl/value.h"
+
+namespace strale::sdl {
+
+struct SourceFile {
+  std::shared_ptr<const std::string> name;  // as shown in messages
+  std::string dir;                          // folder, for #include search
+  LexedFile lexed;
+};
+
+struct Position {
+  int file = 0;
+  int index = 0;
+};
+
+enum class FrameKind { If, Else, While, For, Macro, Include };
+
+// One open block of the running program: conditionals, loops, macro calls and include files.
+struct Frame {
+  FrameKind kind;
+  Position pos;              // loop: where to jump back; macro/include: where to return
+  Token at;                  // the directive or call that opened it, for messages
+  int name = -1;             // macro name or #for variable
+  double end = 0, step = 0;  // #for bounds
+  bool scope = false;        // a symbol scope was pushed with this frame
+};
+
+class Interpreter {
+ public:
+  explicit Interpreter(const ParseOptions& options);
+  scene::Scene run(const std::string& text, const std::string& display_name,
+                   const std::string& dir);
+
+  // ---------------------------------------------------------------- token stream (stream.cpp)
+  // Tokens are returned by value: a later next() may replace the one kept for unget().
+  Token next();
+  void unget() { ungot_ = true; }
+  Token peek() {
+    Token t = next();
+    unget();
+    return t;
+  }
+  bool accept_raw(Sym s);  // consume s only if it is literally next, running no directive
+  bool accept(Sym s);
+  bool accept(Kw k);
+  void expect(Sym s, const char* what);
+  void expect_lbrace(const char* what);
+  void expect_rbrace(const Token& open);
+  std::string describe(const Token& t) const;
+  [[noreturn]] void fail(const Token& t, const std::string& msg) const;
+  [[noreturn]] void fail_here(const std::string& msg) { fail(last_, msg); }
+  [[noreturn]] void not_supported(const Token& t, const std::string& what) const;
+  void warn(const Token& t, const std::string& msg) const;
+  scene::SourceLocation where(const Token& t) const;
+  const std::string& ident_name(const Token& t) const { return interner_.name(t.index); }
+  const std::string& string_of(const Token& t) const {
+    return files_[t.file].lexed.strings[t.index];
+  }
+
+  // ---------------------------------------------------------------- symbols (stream.cpp)
+  Value* lookup(int id);
+  void declare(int id, Value v, bool local);
+  bool undef(int id);
+  void push_scope() { scopes_.emplace_back(); }
+  void pop_scope() { scopes_.pop_back(); }
+
+  // ---------------------------------------------------------------- expressions (expression.cpp)
+  Value parse_expression();  // a numeric or string expression as POV-Ray allows it unparenthesised
+  Value parse_full_expression();    // with comparisons, & | and ?: (as inside parentheses)
+  double parse_vector_component();  // a float where '>' ends an enclosing < >
+  Value parse_additive();           // + - * / and unary only: the operand of rgb and friends
+  double parse_float();
+  double parse_paren_condition();    // ( expr ) with no look-ahead past the )
+  double parse_float_after_comma();  // an optional comma then a float
+  scene::Vec3 parse_vector();
+  scene::Vec2 parse_vector2();
+  scene::Color parse_color();
+  std::string parse_string();
+  bool parse_bool_optional();  // after a flag keyword: an optional boolean, true when absent
+  double parse_float_optional(double absent);
+  bool starts_float(const Token& t);
+  Value parse_rvalue();  // anything #declare accepts
+  void skip_optional_comma() { accept(Sym::Comma); }
+
+  // ---------------------------------------------------------------- scene items
+  void parse_top_level(const Token& t);
+  Value parse_object(const Token& t);  // objects.cpp; returns an Object or a Light value
+  bool is_object_start(const Token& t);
+  void parse_transform_item(const Token& t, scene::Transform& out);  // transforms.cpp
+  bool try_transform(const Token& t, scene::Transform& out);
+  scene::Transform parse_transform_block();
+  scene::PigmentPtr parse_pigment(const Token& open);  // texture.cpp
+  std::shared_ptr<const scene::Finish> parse_finish(const Token& open);
+  scene::TexturePtr parse_texture(const Token& open);
+  std::shared_ptr<const scene::Interior> parse_interior(const Token& open);
+  void skip_block(const Token& open, const std::string& what);  // records an unsupported feature
+  void parse_object_mods(scene::Object& o, const Token& kw);
+  Value parse_light(const Token& open);  // light.cpp
+  Value parse_light_mods(const Token& open, scene::Light light);
+  std::shared_ptr<const CameraState> parse_camera(const Token& open);  // camera.cpp
+  void parse_global_settings(const Token& open);                       // settings.cpp
+  void note_unsupported(const Token& t, const std::string& what);
+
+ private:
+  friend struct StreamOps;
+  // stream.cpp
+  Token fetch();
+  Token raw_next();
+  void directive(const Token& hash);
+  bool end_of_file(const Token& eof);
+  enum class SkipStop { End, Else, Elseif };
+  SkipStop skip_until(const Token& opener, bool stop_at_else);
+  void invoke_macro(const Token& name, const std::shared_ptr<const Macro>& m);
+  void open_include(const Token& at, const std::string& file);
+  std::string find_include(const std::string& name, int from_file) const;
+  std::string chain_text() const;
+  void jump(Position p) { pos_ = p; }
+  // directives.cpp
+  void do_declare(const Token& kw, bool local);
+  void do_if(const Token& kw, double cond);
+  void do_while(const Token& kw, Position cond_pos);
+  void do_for(const Token& kw);
+  void do_macro(const Token& kw);
+  void do_end(const Token& kw);
+  void do_else(const Token& kw);
+  std::string format_message_text();
+
+ public:
+  const ParseOptions& options_;
+  Interner interner_;
+  std::vector<SourceFile> files_;
+  std::unordered_map<std::string, int> file_cache_;  // resolved path -> files_ index
+  std::vector<std::unordered_map<int, Value>> scopes_;
+  std::vector<Frame> frames_;
+  Position pos_;
+  Token last_;
+  bool ungot_ = false;
+  int include_depth_ = 0;
+  int macro_depth_ = 0;
+  int nesting_ = 0;  // C++ recursion of nested blocks and expressions, bounded
+  scene::Scene scene_;
+  std::string scene_dir_;
+  std::unordered_set<const scene::Object*> unsplit_;
+  std::vector<scene::ObjectPtr> keep_alive_;  // bounded/clipped: counted whole in the stats
+};
+
+// Guards the C++ recursion of nested constructs so a hostile scene cannot exhaust the stack.
+struct NestGuard {
+  Interpreter& in;
+  NestGuard(Interpreter& i, const Token& t);
+  ~NestGuard() { --in.nesting_; }
+};
+
+}  // namespace strale::sdl

@@ -1,0 +1,123 @@
+// light_source: point, spot, cylinder and parallel lights, area lights, and their transforms.
+#include "sdl/interpreter.h"
+
+namespace strale::sdl {
+
+Value Interpreter::parse_light(const Token& kw) {
+  expect_lbrace("light_source");
+  NestGuard guard(*this, kw);
+  scene::Light l;
+  Token t = peek();
+  if (t.kind == Tok::Ident) {
+    Value* v = lookup(t.index);
+    if (v && v->type == ValueType::Light) {
+      next();
+      return parse_light_mods(kw, *v->get<scene::Light>());
+    }
+  }
+  l.where = where(kw);
+  l.location = parse_vector();
+  accept(Sym::Comma);
+  l.color = parse_color();
+  return parse_light_mods(kw, l);
+}
+
+Value Interpreter::parse_light_mods(const Token& kw, scene::Light l) {
+  for (;;) {
+    Token t = next();
+    if (t.is(Sym::RBrace)) break;
+    if (t.kind == Tok::End) fail(kw, "unclosed '{' (end of file reached before its '}')");
+    scene::Transform tr;
+    if (try_transform(t, tr)) {
+      l.location = tr.point(l.location);
+      l.point_at = tr.point(l.point_at);
+      l.axis1 = tr.vector(l.axis1);
+      l.axis2 = tr.vector(l.axis2);
+      continue;
+    }
+    if (t.kind != Tok::Keyword) fail(t, "expected a light source item, found " + describe(t));
+    switch (t.kw()) {
+      case Kw::k_spotlight:
+        l.kind = scene::LightKind::Spot;
+        break;
+      case Kw::k_cylinder:
+        l.kind = scene::LightKind::Cylinder;
+        break;
+      case Kw::k_parallel:
+        l.kind = scene::LightKind::Parallel;
+        break;
+      case Kw::k_point_at:
+        l.point_at = parse_vector();
+        break;
+      case Kw::k_radius:
+        l.radius = parse_float();
+        break;
+      case Kw::k_falloff:
+        l.falloff = parse_float();
+        break;
+      case Kw::k_tightness:
+        l.tightness = parse_float();
+        break;
+      case Kw::k_area_light:
+        l.area = true;
+        l.axis1 = parse_vector();
+        accept(Sym::Comma);
+        l.axis2 = parse_vector();
+        l.size1 = static_cast<int>(parse_float_after_comma());
+        l.size2 = static_cast<int>(parse_float_after_comma());
+        break;
+      case Kw::k_adaptive:
+        l.adaptive = static_cast<int>(parse_float());
+        break;
+      case Kw::k_jitter:
+        l.jitter = parse_bool_optional();
+        break;
+      case Kw::k_circular:
+        l.circular = parse_bool_optional();
+        break;
+      case Kw::k_orient:
+        l.orient = parse_bool_optional();
+        break;
+      case Kw::k_fade_distance:
+        l.fade_distance = parse_float();
+        break;
+      case Kw::k_fade_power:
+        l.fade_power = parse_float();
+        break;
+      case Kw::k_media_interaction:
+        l.media_interaction = parse_bool_optional();
+        break;
+      case Kw::k_media_attenuation:
+        l.media_attenuation = parse_bool_optional();
+        break;
+      case Kw::k_area_illumination:
+        l.area_illumination = parse_bool_optional();
+        break;
+      case Kw::k_shadowless:
+        l.shadowless = true;
+        break;
+      case Kw::k_color:
+      case Kw::k_colour:
+      case Kw::k_rgb:
+      case Kw::k_rgbf:
+      case Kw::k_rgbt:
+      case Kw::k_rgbft:
+      case Kw::k_srgb:
+        unget();
+        l.color = parse_color();
+        break;
+      case Kw::k_looks_like:
+      case Kw::k_projected_through:
+      case Kw::k_photons: {
+        expect_lbrace(std::string(keyword_name(t.kw())).c_str());
+        skip_block(t, "light_source " + std::string(keyword_name(t.kw())));
+        break;
+      }
+      default:
+        fail(t, "expected a light source item, found " + describe(t));
+    }
+  }
+  return Value::of(ValueType::Light, std::make_shared<const scene::Light>(l));
+}
+
+}  // namespace strale::sdl

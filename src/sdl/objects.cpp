@@ -1,0 +1,343 @@
+// Shapes, CSG, object { } and the object modifiers.
+#include "sdl/interpreter.h"
+
+namespace strale::sdl {
+
+namespace {
+
+bool is_unsupported_shape(Kw k) {
+  switch (k) {
+    case Kw::k_torus:
+    case Kw::k_blob:
+    case Kw::k_mesh:
+    case Kw::k_mesh2:
+    case Kw::k_lathe:
+    case Kw::k_sor:
+    case Kw::k_prism:
+    case Kw::k_superellipsoid:
+    case Kw::k_text:
+    case Kw::k_height_field:
+    case Kw::k_isosurface:
+    case Kw::k_julia_fractal:
+    case Kw::k_bicubic_patch:
+    case Kw::k_sphere_sweep:
+    case Kw::k_quadric:
+    case Kw::k_poly:
+    case Kw::k_cubic:
+    case Kw::k_quartic:
+    case Kw::k_parametric:
+    case Kw::k_ovus:
+    case Kw::k_polynomial:
+    case Kw::k_light_group:
+      return true;
+    default:
+      return false;
+  }
+}
+
+}  // namespace
+
+bool Interpreter::is_object_start(const Token& t) {
+  if (t.kind != Tok::Keyword) return false;
+  switch (t.kw()) {
+    case Kw::k_sphere:
+    case Kw::k_plane:
+    case Kw::k_box:
+    case Kw::k_cylinder:
+    case Kw::k_cone:
+    case Kw::k_disc:
+    case Kw::k_triangle:
+    case Kw::k_smooth_triangle:
+    case Kw::k_polygon:
+    case Kw::k_union:
+    case Kw::k_intersection:
+    case Kw::k_difference:
+    case Kw::k_merge:
+    case Kw::k_object:
+    case Kw::k_light_source:
+      return true;
+    default:
+      return is_unsupported_shape(t.kw());
+  }
+}
+
+// The object's texture, copied so it can be changed; a new one lives in the object's current
+// space (POV-Ray attaches textures in world space at the moment they are written).
+static std::shared_ptr<scene::Texture> own_texture(scene::Object& o) {
+  if (o.texture) return std::make_shared<scene::Texture>(*o.texture);
+  auto t = std::make_shared<scene::Texture>();
+  t->transform = o.transform.inverse();
+  return t;
+}
+
+void Interpreter::parse_object_mods(scene::Object& o, const Token& kw) {
+  for (;;) {
+    Token t = next();
+    if (t.is(Sym::RBrace)) return;
+    if (t.kind == Tok::End) fail(kw, "unclosed '{' (end of file reached before its '}')");
+    scene::Transform tr;
+    if (try_transform(t, tr)) {
+      o.transform = o.transform.then(tr);
+      continue;
+    }
+    if (t.kind != Tok::Keyword) {
+      fail(t, "expected an object modifier, found " + describe(t));
+    }
+    switch (t.kw()) {
+      case Kw::k_pigment: {
+        bool fresh = !o.texture;
+        auto tex = own_texture(o);
+        auto p = parse_pigment(t);
+        if (!fresh) {
+          auto q = std::make_shared<scene::Pigment>(*p);
+          q->transform = q->transform.then(o.transform.inverse()).then(tex->transform.inverse());
+          p = q;
+        }
+        tex->pigment = p;
+        o.texture = tex;
+        break;
+      }
+      case Kw::k_finish: {
+        auto tex = own_texture(o);
+        tex->finish = parse_finish(t);
+        o.texture = tex;
+        break;
+      }
+      case Kw::k_texture: {
+        if (o.texture) note_unsupported(t, "layered textures (only the last texture is used)");
+        auto tex = std::make_shared<scene::Texture>(*parse_texture(t));
+        tex->transform = tex->transform.then(o.transform.inverse());
+        o.texture = tex;
+        break;
+      }
+      case Kw::k_interior:
+        o.interior = parse_interior(t);
+        break;
+      case Kw::k_normal:
+      case Kw::k_material:
+      case Kw::k_interior_texture:
+      case Kw::k_photons:
+      case Kw::k_radiosity:
+      case Kw::k_clipped_by: {
+        expect_lbrace(std::string(keyword_name(t.kw())).c_str());
+        bool harmless = t.is(Kw::k_photons) || t.is(Kw::k_radiosity);
+        skip_block(t, harmless ? "" : "object " + std::string(keyword_name(t.kw())));
+        if (harmless) note_unsupported(t, "object " + std::string(keyword_name(t.kw())));
+        if (t.is(Kw::k_clipped_by)) unsplit_.insert(&o);
+        break;
+      }
+      case Kw::k_bounded_by: {
+        // Only a bounding hint for rendering; POV-Ray's statistics then count the object whole.
+        expect_lbrace("bounded_by");
+        skip_block(t, "");
+        unsplit_.insert(&o);
+        break;
+      }
+      case Kw::k_inverse:
+        o.inverse = !o.inverse;
+        break;
+      case Kw::k_no_shadow:
+        o.no_shadow = true;
+        break;
+      case Kw::k_no_image:
+        o.no_image = parse_bool_optional();
+        break;
+      case Kw::k_no_reflection:
+        o.no_reflection = parse_bool_optional();
+        break;
+      case Kw::k_no_radiosity:
+        o.no_radiosity = parse_bool_optional();
+        break;
+      case Kw::k_double_illuminate:
+        o.double_illuminate = parse_bool_optional();
+        break;
+      case Kw::k_hollow:
+        o.hollow = parse_bool_optional();
+        break;
+      case Kw::k_sturm:
+        parse_bool_optional();
+        break;  // a root solver choice; no shape here needs it
+      case Kw::k_split_union:
+        if (!parse_bool_optional()) unsplit_.insert(&o);
+        break;
+      case Kw::k_open:
+        if (auto* c = std::get_if<scene::Cylinder>(&o.shape))
+          c->open = true;
+        else if (auto* k = std::get_if<scene::Cone>(&o.shape))
+          k->open = true;
+        else
+          fail(t, "'open' applies only to cylinders and cones here");
+        break;
+      case Kw::k_uv_mapping:
+      case Kw::k_cutaway_textures:
+        not_supported(t, "'" + std::string(keyword_name(t.kw())) + "'");
+      default:
+        if (is_object_start(t) && std::holds_alternative<scene::Csg>(o.shape))
+          fail(t, "objects of a CSG must come before its modifiers");
+        fail(t, "expected an object modifier, found " + describe(t));
+    }
+  }
+}
+
+Value Interpreter::parse_object(const Token& kw) {
+  if (kw.is(Kw::k_light_source)) return parse_light(kw);
+  expect_lbrace(std::string(keyword_name(kw.kw())).c_str());
+  NestGuard guard(*this, kw);
+  auto o = std::make_shared<scene::Object>();
+  o->where = where(kw);
+  switch (kw.kw()) {
+    case Kw::k_sphere: {
+      scene::Sphere s;
+      s.center = parse_vector();
+      s.radius = parse_float_after_comma();
+      o->shape = s;
+      break;
+    }
+    case Kw::k_plane: {
+      scene::Plane p;
+      Token at = peek();
+      scene::Vec3 n = parse_vector();
+      if (math::length(n) == 0) fail(at, "the plane's normal is a zero vector");
+      p.normal = math::normalize(n);
+      p.distance = parse_float_after_comma();
+      o->shape = p;
+      break;
+    }
+    case Kw::k_box: {
+      scene::Box b;
+      b.corner1 = parse_vector();
+      accept(Sym::Comma);
+      b.corner2 = parse_vector();
+      o->shape = b;
+      break;
+    }
+    case Kw::k_cylinder: {
+      scene::Cylinder c;
+      c.base = parse_vector();
+      accept(Sym::Comma);
+      c.cap = parse_vector();
+      c.radius = parse_float_after_comma();
+      o->shape = c;
+      break;
+    }
+    case Kw::k_cone: {
+      scene::Cone c;
+      c.base = parse_vector();
+      c.base_radius = parse_float_after_comma();
+      accept(Sym::Comma);
+      c.cap = parse_vector();
+      c.cap_radius = parse_float_after_comma();
+      o->shape = c;
+      break;
+    }
+    case Kw::k_disc: {
+      scene::Disc d;
+      d.center = parse_vector();
+      accept(Sym::Comma);
+      Token at = peek();
+      d.normal = parse_vector();
+      if (math::length(d.normal) == 0) fail(at, "the disc's normal is a zero vector");
+      d.radius = parse_float_after_comma();
+      if (accept(Sym::Comma)) d.hole_radius = parse_float();
+      o->shape = d;
+      break;
+    }
+    case Kw::k_triangle: {
+      scene::Triangle tr;
+      tr.a = parse_vector();
+      accept(Sym::Comma);
+      tr.b = parse_vector();
+      accept(Sym::Comma);
+      tr.c = parse_vector();
+      o->shape = tr;
+      break;
+    }
+    case Kw::k_smooth_triangle: {
+      scene::SmoothTriangle tr;
+      tr.a = parse_vector();
+      accept(Sym::Comma);
+      tr.na = parse_vector();
+      accept(Sym::Comma);
+      tr.b = parse_vector();
+      accept(Sym::Comma);
+      tr.nb = parse_vector();
+      accept(Sym::Comma);
+      tr.c = parse_vector();
+      accept(Sym::Comma);
+      tr.nc = parse_vector();
+      o->shape = tr;
+      break;
+    }
+    case Kw::k_polygon: {
+      scene::Polygon p;
+      Token at = peek();
+      double n = parse_float();
+      if (n < 3 || n != static_cast<int>(n))
+        fail(at, "a polygon needs a whole number of at least 3 points");
+      p.points.reserve(static_cast<size_t>(std::min(n, 1e6)));
+      for (int i = 0; i < static_cast<int>(n); ++i) {
+        accept(Sym::Comma);
+        p.points.push_back(parse_vector());
+      }
+      o->shape = std::move(p);
+      break;
+    }
+    case Kw::k_union:
+    case Kw::k_intersection:
+    case Kw::k_difference:
+    case Kw::k_merge: {
+      scene::Csg c;
+      c.kind = kw.is(Kw::k_union)          ? scene::CsgKind::Union
+               : kw.is(Kw::k_merge)        ? scene::CsgKind::Merge
+               : kw.is(Kw::k_intersection) ? scene::CsgKind::Intersection
+                                           : scene::CsgKind::Difference;
+      for (;;) {
+        Token t = next();
+        if (!is_object_start(t)) {
+          unget();
+          break;
+        }
+        Value child = parse_object(t);
+        if (child.type == ValueType::Light)
+          c.lights.push_back(child.get<scene::Light>());
+        else
+          c.children.push_back(child.get<scene::Object>());
+      }
+      o->shape = std::move(c);
+      break;
+    }
+    case Kw::k_object: {
+      Token t = next();
+      Value base;
+      if (t.kind == Tok::Ident) {
+        Value* v = lookup(t.index);
+        if (!v) fail(t, "undeclared identifier '" + ident_name(t) + "'");
+        if (v->type != ValueType::Object && v->type != ValueType::Light)
+          fail(t, "'" + ident_name(t) + "' is a " + value_type_name(v->type) + ", not an object");
+        base = *v;
+      } else if (is_object_start(t)) {
+        base = parse_object(t);
+      } else {
+        fail(t,
+             "expected an object identifier or an object after 'object {', found " + describe(t));
+      }
+      if (base.type == ValueType::Light) return parse_light_mods(kw, *base.get<scene::Light>());
+      *o = *base.get<scene::Object>();
+      if (unsplit_.count(base.get<scene::Object>().get())) unsplit_.insert(o.get());
+      break;
+    }
+    default:
+      if (is_unsupported_shape(kw.kw())) {
+        std::string name(keyword_name(kw.kw()));
+        o->shape = scene::Unsupported{name};
+        skip_block(kw, "object '" + name + "'");
+        return Value::of(ValueType::Object, scene::ObjectPtr(o));
+      }
+      fail(kw, "not an object");
+  }
+  parse_object_mods(*o, kw);
+  if (unsplit_.count(o.get())) keep_alive_.push_back(o);  // the set holds its address
+  return Value::of(ValueType::Object, scene::ObjectPtr(o));
+}
+
+}  // namespace strale::sdl

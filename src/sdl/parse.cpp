@@ -1,0 +1,176 @@
+// Entry points: the top-level scene items, and running the interpreter on a large stack.
+#include "sdl/parse.h"
+
+#include <pthread.h>
+#include <unistd.h>
+
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "sdl/interpreter.h"
+#include "sdl/statistics.h"
+
+namespace strale::sdl {
+
+Interpreter::Interpreter(const ParseOptions& options) : options_(options) {
+  scopes_.emplace_back();
+  scene_.language_version = options.version;
+}
+
+void Interpreter::parse_top_level(const Token& t) {
+  if (t.kind == Tok::Keyword) {
+    switch (t.kw()) {
+      case Kw::k_camera:
+        scene_.camera = parse_camera(t)->camera;
+        return;
+      case Kw::k_global_settings:
+        parse_global_settings(t);
+        return;
+      case Kw::k_background: {
+        expect_lbrace("background");
+        scene_.background = parse_color();
+        expect_rbrace(t);
+        return;
+      }
+      case Kw::k_fog:
+      case Kw::k_sky_sphere:
+      case Kw::k_rainbow:
+      case Kw::k_media: {
+        expect_lbrace(std::string(keyword_name(t.kw())).c_str());
+        skip_block(t, std::string(keyword_name(t.kw())));
+        return;
+      }
+      default:
+        break;
+    }
+    if (is_object_start(t)) {
+      Value v = parse_object(t);
+      if (v.type == ValueType::Light) {
+        scene_.lights.push_back(*v.get<scene::Light>());
+        ++scene_.stats.light_sources;
+        return;
+      }
+      const auto& o = v.get<scene::Object>();
+      std::vector<scene::Light> inner;
+      collect_lights(*o, scene::Transform(), inner);
+      scene_.stats.light_sources += static_cast<int>(inner.size());
+      for (auto& l : inner) scene_.lights.push_back(std::move(l));
+      count_object(*o, unsplit_, scene_.stats);
+      scene_.objects.push_back(o);
+      return;
+    }
+  }
+  if (t.kind == Tok::Ident) {
+    Value* v = lookup(t.index);
+    if (!v) fail(t, "undeclared identifier '" + ident_name(t) + "'");
+    fail(t, "'" + ident_name(t) + "' is a " + value_type_name(v->type) +
+                " identifier; write object { " + ident_name(t) + " } to place it");
+  }
+  if (t.kind == Tok::Keyword)
+    fail(t, "unexpected keyword '" + std::string(keyword_name(t.kw())) +
+                "' at the top level of the scene");
+  fail(t, "expected a scene item (object, camera, light_source, ...), found " + describe(t));
+}
+
+scene::Scene Interpreter::run(const std::string& text, const std::string& display_name,
+                              const std::string& dir) {
+  scene_dir_ = dir;
+  SourceFile f;
+  f.name = std::make_shared<const std::string>(display_name);
+  f.dir = dir;
+  files_.push_back(std::move(f));
+  try {
+    files_[0].lexed = lex(text, 0, interner_);
+  } catch (const LexError& e) {
+    Token t;
+    t.line = e.line;
+    t.column = e.column;
+    fail(t, e.what());
+  }
+  for (;;) {
+    Token t = next();
+    if (t.kind == Tok::End) break;
+    parse_top_level(t);
+  }
+  return std::move(scene_);
+}
+
+std::string default_include_dir() {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+#ifdef STRALE_SHARE_INCLUDE_DIR
+  if (fs::is_directory(STRALE_SHARE_INCLUDE_DIR, ec)) return STRALE_SHARE_INCLUDE_DIR;
+#endif
+  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    fs::path p = exe.parent_path().parent_path() / "share" / "strale" / "include";
+    if (fs::is_directory(p, ec)) return p.string();
+  }
+  return {};
+}
+
+namespace {
+
+struct Job {
+  const std::string* text;
+  const std::string* name;
+  std::string dir;
+  const ParseOptions* options;
+  scene::Scene result;
+  std::exception_ptr error;
+};
+
+void* run_job(void* p) {
+  Job& j = *static_cast<Job*>(p);
+  try {
+    Interpreter in(*j.options);
+    j.result = in.run(*j.text, *j.name, j.dir);
+  } catch (...) {
+    j.error = std::current_exception();
+  }
+  return nullptr;
+}
+
+// Deeply nested scenes recurse deeply; a 512 MiB stack (reserved, touched only as used) keeps
+// the nesting bounds far from a crash.
+scene::Scene run_on_big_stack(const std::string& text, const std::string& name,
+                              const std::string& dir, const ParseOptions& options) {
+  Job job{&text, &name, dir, &options, {}, nullptr};
+  pthread_attr_t attr;
+  pthread_attr_init(&attr);
+  pthread_attr_setstacksize(&attr, size_t(512) << 20);
+  pthread_t th;
+  if (pthread_create(&th, &attr, run_job, &job) != 0) {
+    pthread_attr_destroy(&attr);
+    run_job(&job);
+  } else {
+    pthread_attr_destroy(&attr);
+    pthread_join(th, nullptr);
+  }
+  if (job.error) std::rethrow_exception(job.error);
+  return std::move(job.result);
+}
+
+}  // namespace
+
+scene::Scene parse_string(const std::string& text, const std::string& display_name,
+                          const ParseOptions& options) {
+  std::string dir = std::filesystem::path(display_name).parent_path().string();
+  if (dir.empty()) dir = ".";
+  return run_on_big_stack(text, display_name, dir, options);
+}
+
+scene::Scene parse_file(const std::string& path, const ParseOptions& options) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    ParseError e(path + ":0:0: error: cannot open the scene file");
+    throw e;
+  }
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  return parse_string(buf.str(), path, options);
+}
+
+}  // namespace strale::sdl

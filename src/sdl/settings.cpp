@@ -1,0 +1,153 @@
+// global_settings { } with its radiosity block.
+#include "sdl/interpreter.h"
+
+namespace strale::sdl {
+
+namespace {
+
+void parse_radiosity(Interpreter& in, const Token& kw, scene::GlobalSettings& g) {
+  in.expect_lbrace("radiosity");
+  g.radiosity = true;
+  g.radiosity_where = in.where(kw);
+  auto& r = g.radiosity_settings;
+  for (;;) {
+    Token t = in.next();
+    if (t.is(Sym::RBrace)) return;
+    if (t.kind == Tok::End) in.fail(kw, "unclosed '{' (end of file reached before its '}')");
+    if (t.kind != Tok::Keyword) in.fail(t, "expected a radiosity item, found " + in.describe(t));
+    switch (t.kw()) {
+      case Kw::k_adc_bailout:
+        r.adc_bailout = in.parse_float();
+        break;
+      case Kw::k_always_sample:
+        r.always_sample = in.parse_bool_optional();
+        break;
+      case Kw::k_brightness:
+        r.brightness = in.parse_float();
+        break;
+      case Kw::k_count:
+        r.count = static_cast<int>(in.parse_float());
+        if (in.accept(Sym::Comma)) r.count_directions = static_cast<int>(in.parse_float());
+        break;
+      case Kw::k_error_bound:
+        r.error_bound = in.parse_float();
+        break;
+      case Kw::k_gray_threshold:
+        r.gray_threshold = in.parse_float();
+        break;
+      case Kw::k_low_error_factor:
+        r.low_error_factor = in.parse_float();
+        break;
+      case Kw::k_max_sample:
+        r.max_sample = in.parse_float();
+        break;
+      case Kw::k_maximum_reuse:
+        r.maximum_reuse = in.parse_float();
+        break;
+      case Kw::k_minimum_reuse:
+        r.minimum_reuse = in.parse_float();
+        break;
+      case Kw::k_nearest_count:
+        r.nearest_count = static_cast<int>(in.parse_float());
+        if (in.accept(Sym::Comma)) r.nearest_count_min = static_cast<int>(in.parse_float());
+        break;
+      case Kw::k_normal:
+        r.normal = in.parse_bool_optional();
+        break;
+      case Kw::k_media:
+        r.media = in.parse_bool_optional();
+        break;
+      case Kw::k_subsurface:
+        r.subsurface = in.parse_bool_optional();
+        break;
+      case Kw::k_pretrace_start:
+        r.pretrace_start = in.parse_float();
+        break;
+      case Kw::k_pretrace_end:
+        r.pretrace_end = in.parse_float();
+        break;
+      case Kw::k_recursion_limit:
+        r.recursion_limit = static_cast<int>(in.parse_float());
+        break;
+      case Kw::k_load_file:
+        r.load_file = in.parse_string();
+        break;
+      case Kw::k_save_file:
+        r.save_file = in.parse_string();
+        break;
+      default:
+        in.fail(t, "expected a radiosity item, found " + in.describe(t));
+    }
+  }
+}
+
+}  // namespace
+
+void Interpreter::parse_global_settings(const Token& kw) {
+  expect_lbrace("global_settings");
+  NestGuard guard(*this, kw);
+  scene::GlobalSettings& g = scene_.settings;
+  for (;;) {
+    Token t = next();
+    if (t.is(Sym::RBrace)) return;
+    if (t.kind == Tok::End) fail(kw, "unclosed '{' (end of file reached before its '}')");
+    if (t.kind != Tok::Keyword) fail(t, "expected a global setting, found " + describe(t));
+    switch (t.kw()) {
+      case Kw::k_assumed_gamma:
+        g.assumed_gamma = parse_float();
+        break;
+      case Kw::k_max_trace_level:
+        g.max_trace_level = static_cast<int>(parse_float());
+        break;
+      case Kw::k_adc_bailout:
+        g.adc_bailout = parse_float();
+        break;
+      case Kw::k_ambient_light:
+        g.ambient_light = parse_color();
+        break;
+      case Kw::k_irid_wavelength:
+        g.irid_wavelength = parse_color();
+        break;
+      case Kw::k_number_of_waves:
+        g.number_of_waves = static_cast<int>(parse_float());
+        break;
+      case Kw::k_max_intersections:
+        g.max_intersections = static_cast<int>(parse_float());
+        break;
+      case Kw::k_noise_generator:
+        g.noise_generator = static_cast<int>(parse_float());
+        break;
+      case Kw::k_hf_gray_16:
+        parse_bool_optional();
+        break;
+      case Kw::k_charset: {
+        Token c = next();
+        if (!c.is(Kw::k_ascii) && !c.is(Kw::k_utf8) && !c.is(Kw::k_sys))
+          fail(c, "expected ascii, utf8 or sys after charset, found " + describe(c));
+        break;
+      }
+      case Kw::k_radiosity:
+        parse_radiosity(*this, t, g);
+        break;
+      case Kw::k_photons: {
+        expect_lbrace("photons");
+        g.photons = true;
+        skip_block(t, "photons");
+        break;
+      }
+      case Kw::k_subsurface: {
+        expect_lbrace("subsurface");
+        skip_block(t, "subsurface");
+        break;
+      }
+      case Kw::k_mm_per_unit:
+        parse_float();
+        note_unsupported(t, "mm_per_unit");
+        break;
+      default:
+        fail(t, "expected a global setting, found " + describe(t));
+    }
+  }
+}
+
+}  // namespace strale::sdl

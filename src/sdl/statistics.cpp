@@ -1,0 +1,175 @@
+#include "sdl/statistics.h"
+
+#include <cmath>
+#include <limits>
+
+namespace strale::sdl {
+
+namespace {
+
+using scene::Vec3;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kMaxFiniteVolume = 2e10;  // measured against POV-Ray 3.7's counts
+constexpr double kFlatPad = 1e-3;          // discs and polygons get this half-thickness
+
+struct Bounds {
+  Vec3 lo{kInf, kInf, kInf}, hi{-kInf, -kInf, -kInf};
+  bool infinite = false;
+  void add(const Vec3& p) {
+    lo = math::min(lo, p);
+    hi = math::max(hi, p);
+  }
+  bool empty() const { return !infinite && lo.x > hi.x; }
+};
+
+Bounds transformed(const Bounds& b, const scene::Transform& t) {
+  if (b.infinite || b.empty()) return b;
+  Bounds out;
+  for (int i = 0; i < 8; ++i) {
+    Vec3 p{(i & 1) ? b.hi.x : b.lo.x, (i & 2) ? b.hi.y : b.lo.y, (i & 4) ? b.hi.z : b.lo.z};
+    out.add(t.point(p));
+  }
+  return out;
+}
+
+Bounds infinite() {
+  Bounds b;
+  b.infinite = true;
+  return b;
+}
+
+// A flat shape's box in its own plane, padded along the normal.
+Bounds flat(const Vec3& center, const Vec3& normal, double radius) {
+  Vec3 n = math::normalize(normal);
+  Bounds b;
+  for (int a = 0; a < 3; ++a) {
+    double s = std::sqrt(std::max(0.0, 1 - n[a] * n[a]));  // extent of a circle along axis a
+    double e = radius * s + kFlatPad * std::fabs(n[a]);
+    b.lo[a] = center[a] - e;
+    b.hi[a] = center[a] + e;
+  }
+  return b;
+}
+
+Bounds bounds_of(const scene::Object& o);
+
+Bounds shape_bounds(const scene::Object& o) {
+  Bounds b;
+  std::visit(
+      [&](const auto& s) {
+        using T = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<T, scene::Sphere>) {
+          b.add(s.center - Vec3(s.radius, s.radius, s.radius));
+          b.add(s.center + Vec3(s.radius, s.radius, s.radius));
+        } else if constexpr (std::is_same_v<T, scene::Plane>) {
+          b = infinite();
+        } else if constexpr (std::is_same_v<T, scene::Box>) {
+          b.add(s.corner1);
+          b.add(s.corner2);
+        } else if constexpr (std::is_same_v<T, scene::Cylinder>) {
+          Vec3 r(s.radius, s.radius, s.radius);
+          b.add(s.base - r), b.add(s.base + r), b.add(s.cap - r), b.add(s.cap + r);
+        } else if constexpr (std::is_same_v<T, scene::Cone>) {
+          double m = std::max(s.base_radius, s.cap_radius);
+          Vec3 r(m, m, m);
+          b.add(s.base - r), b.add(s.base + r), b.add(s.cap - r), b.add(s.cap + r);
+        } else if constexpr (std::is_same_v<T, scene::Disc>) {
+          b = flat(s.center, s.normal, s.radius);
+        } else if constexpr (std::is_same_v<T, scene::Triangle>) {
+          b.add(s.a), b.add(s.b), b.add(s.c);
+        } else if constexpr (std::is_same_v<T, scene::SmoothTriangle>) {
+          b.add(s.a), b.add(s.b), b.add(s.c);
+        } else if constexpr (std::is_same_v<T, scene::Polygon>) {
+          for (const auto& p : s.points) b.add(p);
+          if (s.points.size() >= 3) {
+            Vec3 n = math::cross(s.points[1] - s.points[0], s.points[2] - s.points[0]);
+            if (math::length(n) > 0) {
+              n = math::normalize(n);
+              for (int a = 0; a < 3; ++a) {
+                b.lo[a] -= kFlatPad * std::fabs(n[a]);
+                b.hi[a] += kFlatPad * std::fabs(n[a]);
+              }
+            }
+          }
+        } else if constexpr (std::is_same_v<T, scene::Csg>) {
+          bool first = true;
+          for (const auto& c : s.children) {
+            Bounds cb = bounds_of(*c);
+            if (s.kind == scene::CsgKind::Union || s.kind == scene::CsgKind::Merge) {
+              if (cb.infinite)
+                b.infinite = true;
+              else if (!cb.empty())
+                b.add(cb.lo), b.add(cb.hi);
+            } else if (s.kind == scene::CsgKind::Difference) {
+              if (first) b = cb;
+            } else {  // intersection: the overlap of the bounded children
+              if (!cb.infinite) {
+                if (b.infinite || first)
+                  b = cb;
+                else
+                  b.lo = math::max(b.lo, cb.lo), b.hi = math::min(b.hi, cb.hi);
+              } else if (first) {
+                b = cb;
+              }
+            }
+            first = false;
+          }
+        } else {
+          b.add(Vec3(0, 0, 0));  // not drawn yet: counted as a finite object
+        }
+      },
+      o.shape);
+  return b;
+}
+
+Bounds bounds_of(const scene::Object& o) {
+  return transformed(shape_bounds(o), o.transform);
+}
+
+void count(const scene::Object& o, const scene::Transform& outer,
+           const std::unordered_set<const scene::Object*>& unsplit, scene::Stats& stats) {
+  scene::Transform t = o.transform.then(outer);
+  if (const auto* c = std::get_if<scene::Csg>(&o.shape)) {
+    if (c->kind == scene::CsgKind::Union && !o.inverse && !unsplit.count(&o)) {
+      for (const auto& child : c->children) count(*child, t, unsplit, stats);
+      return;
+    }
+  }
+  Bounds b = transformed(shape_bounds(o), t);
+  bool inf = b.infinite;
+  if (!inf && !b.empty()) {
+    Vec3 d = b.hi - b.lo;
+    inf = !(d.x * d.y * d.z <= kMaxFiniteVolume);
+  }
+  if (inf)
+    ++stats.infinite_objects;
+  else
+    ++stats.finite_objects;
+}
+
+}  // namespace
+
+void count_object(const scene::Object& obj, const std::unordered_set<const scene::Object*>& unsplit,
+                  scene::Stats& stats) {
+  count(obj, scene::Transform(), unsplit, stats);
+}
+
+scene::Light transformed(const scene::Light& l, const scene::Transform& t) {
+  scene::Light r = l;
+  r.location = t.point(l.location);
+  r.point_at = t.point(l.point_at);
+  r.axis1 = t.vector(l.axis1);
+  r.axis2 = t.vector(l.axis2);
+  return r;
+}
+
+void collect_lights(const scene::Object& obj, const scene::Transform& outer,
+                    std::vector<scene::Light>& out) {
+  const auto* c = std::get_if<scene::Csg>(&obj.shape);
+  if (!c) return;
+  scene::Transform t = obj.transform.then(outer);
+  for (const auto& l : c->lights) out.push_back(transformed(*l, t));
+  for (const auto& child : c->children) collect_lights(*child, t, out);
+}
+
+}  // namespace strale::sdl

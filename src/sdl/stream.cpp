@@ -1,0 +1,339 @@
+// The token stream: replays the lexed files, runs directives where they appear, expands macro
+// calls, and keeps the symbol scopes.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "sdl/interpreter.h"
+
+namespace strale::sdl {
+
+namespace {
+constexpr int kMaxNesting = 20000;  // nested blocks/expressions; the parser runs on a large stack
+}
+
+NestGuard::NestGuard(Interpreter& i, const Token& t) : in(i) {
+  if (++in.nesting_ > kMaxNesting) {
+    --in.nesting_;
+    in.fail(t, "nesting too deep (more than " + std::to_string(kMaxNesting) +
+                   " nested blocks or expressions)");
+  }
+}
+
+Token Interpreter::next() {
+  if (ungot_) {
+    ungot_ = false;
+    return last_;
+  }
+  last_ = fetch();
+  return last_;
+}
+
+bool Interpreter::accept(Sym s) {
+  Token t = next();
+  if (t.is(s)) return true;
+  unget();
+  return false;
+}
+
+bool Interpreter::accept(Kw k) {
+  Token t = next();
+  if (t.is(k)) return true;
+  unget();
+  return false;
+}
+
+bool Interpreter::accept_raw(Sym s) {
+  if (ungot_) return accept(s);
+  const Token& t = files_[pos_.file].lexed.tokens[pos_.index];
+  if (t.is(s)) {
+    ++pos_.index;
+    return true;
+  }
+  return false;
+}
+
+static const char* sym_text(Sym s) {
+  static const char* names[] = {"{", "}", "(", ")", "[", "]", "<", ">", "<=", ">=", "=", "!=", "+",
+                                "-", "*", "/", ",", ";", ".", "?", ":", "!",  "&",  "|", "#"};
+  return names[static_cast<int>(s)];
+}
+
+std::string Interpreter::describe(const Token& t) const {
+  switch (t.kind) {
+    case Tok::End:
+      return "end of file";
+    case Tok::Number: {
+      std::ostringstream o;
+      o << "number " << t.number;
+      return o.str();
+    }
+    case Tok::String:
+      return "string \"" + string_of(t) + "\"";
+    case Tok::Ident:
+      return "identifier '" + ident_name(t) + "'";
+    case Tok::Keyword:
+      return "keyword '" + std::string(keyword_name(t.kw())) + "'";
+    case Tok::Symbol:
+      return std::string("'") + sym_text(t.sym()) + "'";
+  }
+  return "?";
+}
+
+void Interpreter::expect(Sym s, const char* what) {
+  Token t = next();
+  if (!t.is(s))
+    fail(t, std::string("expected '") + sym_text(s) + "'" +
+                (what && *what ? std::string(" ") + what : "") + ", found " + describe(t));
+}
+
+void Interpreter::expect_lbrace(const char* what) {
+  Token t = next();
+  if (!t.is(Sym::LBrace))
+    fail(t, std::string("expected '{' after ") + what + ", found " + describe(t));
+}
+
+void Interpreter::expect_rbrace(const Token& open) {
+  Token t = next();
+  if (t.is(Sym::RBrace)) return;
+  if (t.kind == Tok::End) fail(open, "unclosed '{' (end of file reached before its '}')");
+  fail(t, "expected '}' to close the block opened at line " + std::to_string(open.line) +
+              ", found " + describe(t));
+}
+
+scene::SourceLocation Interpreter::where(const Token& t) const {
+  scene::SourceLocation w;
+  if (t.file >= 0 && t.file < static_cast<int>(files_.size())) w.file = files_[t.file].name;
+  w.line = t.line;
+  w.column = t.column;
+  return w;
+}
+
+std::string Interpreter::chain_text() const {
+  std::string out;
+  for (auto it = frames_.rbegin(); it != frames_.rend(); ++it) {
+    if (it->kind == FrameKind::Macro)
+      out += "\n  in macro '" + interner_.name(it->name) + "' called at " + where(it->at).str();
+    else if (it->kind == FrameKind::Include)
+      out += "\n  in file included from " + where(it->at).str();
+  }
+  return out;
+}
+
+void Interpreter::fail(const Token& t, const std::string& msg) const {
+  ParseError e(where(t).str() + ": error: " + msg + chain_text());
+  e.where = where(t);
+  throw e;
+}
+
+void Interpreter::not_supported(const Token& t, const std::string& what) const {
+  fail(t, what + " is not supported yet");
+}
+
+void Interpreter::warn(const Token& t, const std::string& msg) const {
+  if (options_.warning_stream) options_.warning_stream(where(t).str() + ": warning: " + msg);
+}
+
+void Interpreter::note_unsupported(const Token& t, const std::string& what) {
+  scene_.unsupported.push_back(what + " at " + where(t).str());
+}
+
+// ---------------------------------------------------------------- symbols
+
+Value* Interpreter::lookup(int id) {
+  for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it) {
+    auto f = it->find(id);
+    if (f != it->end()) return &f->second;
+  }
+  return nullptr;
+}
+
+// #local writes the innermost scope; #declare changes the innermost existing definition (a
+// macro's local included, as POV-Ray does) or else creates a global one.
+void Interpreter::declare(int id, Value v, bool local) {
+  if (local) {
+    scopes_.back()[id] = std::move(v);
+    return;
+  }
+  if (Value* old = lookup(id)) {
+    *old = std::move(v);
+    return;
+  }
+  scopes_.front()[id] = std::move(v);
+}
+
+bool Interpreter::undef(int id) {
+  for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it)
+    if (it->erase(id)) return true;
+  return false;
+}
+
+// ---------------------------------------------------------------- the stream
+
+Token Interpreter::raw_next() {
+  if (ungot_) {
+    ungot_ = false;
+    return last_;
+  }
+  Token t = files_[pos_.file].lexed.tokens[pos_.index];
+  if (t.kind != Tok::End) ++pos_.index;
+  last_ = t;
+  return t;
+}
+
+Token Interpreter::fetch() {
+  for (;;) {
+    Token t = files_[pos_.file].lexed.tokens[pos_.index];
+    if (t.kind == Tok::End) {
+      if (end_of_file(t)) continue;
+      return t;
+    }
+    ++pos_.index;
+    if (t.kind == Tok::Symbol && t.sym() == Sym::Hash) {
+      directive(t);
+      continue;
+    }
+    if (t.kind == Tok::Ident) {
+      Value* v = lookup(t.index);
+      if (v && v->type == ValueType::Macro) {
+        auto m = v->get<Macro>();
+        invoke_macro(t, m);
+        continue;
+      }
+    }
+    return t;
+  }
+}
+
+bool Interpreter::end_of_file(const Token& eof) {
+  if (!frames_.empty()) {
+    Frame& f = frames_.back();
+    switch (f.kind) {
+      case FrameKind::Include:
+        if (f.scope) pop_scope();
+        pos_ = f.pos;
+        frames_.pop_back();
+        --include_depth_;
+        return true;
+      case FrameKind::Macro:
+        fail(f.at, "macro body has no #end");
+      default: {
+        const char* what = f.kind == FrameKind::While ? "#while"
+                           : f.kind == FrameKind::For ? "#for"
+                                                      : "#if";
+        fail(f.at, std::string(what) + " has no matching #end before the end of the file");
+      }
+    }
+  }
+  return false;
+}
+
+std::string Interpreter::find_include(const std::string& name, int from_file) const {
+  namespace fs = std::filesystem;
+  std::vector<std::string> dirs;
+  if (fs::path(name).is_absolute()) dirs.push_back("");
+  dirs.push_back(files_[from_file].dir);
+  dirs.push_back(scene_dir_);
+  for (const auto& d : options_.library_paths) dirs.push_back(d);
+  std::string fallback = default_include_dir();
+  if (!fallback.empty()) dirs.push_back(fallback);
+  bool has_ext = fs::path(name).has_extension();
+  for (const auto& d : dirs) {
+    fs::path base = d.empty() ? fs::path(name) : fs::path(d) / name;
+    std::error_code ec;
+    if (fs::is_regular_file(base, ec)) return base.lexically_normal().string();
+    if (!has_ext) {
+      for (const char* ext : {".inc", ".pov"}) {
+        fs::path p = base;
+        p += ext;
+        if (fs::is_regular_file(p, ec)) return p.lexically_normal().string();
+      }
+    }
+  }
+  return {};
+}
+
+void Interpreter::open_include(const Token& at, const std::string& name) {
+  if (include_depth_ >= 64) fail(at, "includes nested too deeply (more than 64 levels)");
+  std::string path = find_include(name, at.file);
+  if (path.empty()) fail(at, "cannot find include file \"" + name + "\"");
+  int index;
+  auto cached = file_cache_.find(path);
+  if (cached != file_cache_.end()) {
+    index = cached->second;
+  } else {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) fail(at, "cannot open include file \"" + path + "\"");
+    std::ostringstream buf;
+    buf << in.rdbuf();
+    index = static_cast<int>(files_.size());
+    SourceFile f;
+    f.name = std::make_shared<const std::string>(path);
+    f.dir = std::filesystem::path(path).parent_path().string();
+    files_.push_back(std::move(f));
+    try {
+      files_[index].lexed = lex(buf.str(), index, interner_);
+    } catch (const LexError& e) {
+      Token t;
+      t.file = index;
+      t.line = e.line;
+      t.column = e.column;
+      Frame fr{FrameKind::Include, pos_, at};
+      frames_.push_back(fr);
+      fail(t, e.what());
+    }
+    file_cache_[path] = index;
+  }
+  Frame fr{FrameKind::Include, pos_, at};
+  fr.scope = true;
+  frames_.push_back(fr);
+  push_scope();
+  ++include_depth_;
+  pos_ = {index, 0};
+}
+
+void Interpreter::invoke_macro(const Token& name, const std::shared_ptr<const Macro>& m) {
+  if (macro_depth_ >= 1000)
+    fail(name, "macro '" + ident_name(name) +
+                   "' nested more than 1000 calls deep (unbounded recursion?)");
+  expect(Sym::LParen, ("after macro name '" + ident_name(name) + "'").c_str());
+  std::unordered_map<int, Value> args;
+  size_t n = m->params.size();
+  for (size_t i = 0; i < n; ++i) {
+    Token t = peek();
+    bool omitted = t.is(Sym::Comma) || t.is(Sym::RParen);
+    if (omitted) {
+      if (!m->optional[i])
+        fail(t, "macro '" + ident_name(name) + "' expects " + std::to_string(n) +
+                    " arguments; argument '" + interner_.name(m->params[i]) + "' is missing");
+    } else {
+      args[m->params[i]] = parse_rvalue();
+    }
+    if (i + 1 < n) {
+      Token c = next();
+      if (!c.is(Sym::Comma)) {
+        if (c.is(Sym::RParen) && m->optional[i + 1]) {
+          unget();
+          continue;
+        }
+        fail(c, "macro '" + ident_name(name) + "' expects " + std::to_string(n) +
+                    " arguments, found " + describe(c));
+      }
+    }
+  }
+  // Finished with the caller's tokens: take ')' literally so no look-ahead runs body-side code.
+  if (!accept_raw(Sym::RParen)) {
+    Token c = next();
+    fail(c, "expected ')' to end the arguments of macro '" + ident_name(name) + "', found " +
+                describe(c));
+  }
+  Frame fr{FrameKind::Macro, pos_, name, name.index};
+  fr.scope = true;
+  frames_.push_back(fr);
+  push_scope();
+  scopes_.back() = std::move(args);
+  ++macro_depth_;
+  pos_ = {m->file, m->body_index};
+}
+
+}  // namespace strale::sdl

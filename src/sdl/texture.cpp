@@ -1,0 +1,396 @@
+// pigment, finish, texture and interior blocks.
+#include "sdl/interpreter.h"
+
+namespace strale::sdl {
+
+namespace {
+
+bool is_unsupported_pattern(Kw k) {
+  switch (k) {
+    case Kw::k_agate:
+    case Kw::k_average:
+    case Kw::k_boxed:
+    case Kw::k_bozo:
+    case Kw::k_brick:
+    case Kw::k_bumps:
+    case Kw::k_cells:
+    case Kw::k_crackle:
+    case Kw::k_cylindrical:
+    case Kw::k_density_file:
+    case Kw::k_dents:
+    case Kw::k_facets:
+    case Kw::k_function:
+    case Kw::k_gradient:
+    case Kw::k_granite:
+    case Kw::k_hexagon:
+    case Kw::k_image_map:
+    case Kw::k_image_pattern:
+    case Kw::k_julia:
+    case Kw::k_leopard:
+    case Kw::k_magnet:
+    case Kw::k_mandel:
+    case Kw::k_marble:
+    case Kw::k_object:
+    case Kw::k_onion:
+    case Kw::k_pavement:
+    case Kw::k_pigment_pattern:
+    case Kw::k_planar:
+    case Kw::k_quilted:
+    case Kw::k_radial:
+    case Kw::k_ripples:
+    case Kw::k_slope:
+    case Kw::k_spherical:
+    case Kw::k_spiral1:
+    case Kw::k_spiral2:
+    case Kw::k_spotted:
+    case Kw::k_square:
+    case Kw::k_tiling:
+    case Kw::k_triangular:
+    case Kw::k_waves:
+    case Kw::k_wood:
+    case Kw::k_wrinkles:
+    case Kw::k_cubic:
+      return true;
+    default:
+      return false;
+  }
+}
+
+bool is_color_start(Interpreter& in, const Token& t) {
+  switch (t.kind) {
+    case Tok::Number:
+      return true;
+    case Tok::Symbol:
+      return t.is(Sym::Less) || t.is(Sym::LParen) || t.is(Sym::Minus) || t.is(Sym::Plus);
+    case Tok::Ident: {
+      Value* v = in.lookup(t.index);
+      return v && v->is_numeric();
+    }
+    case Tok::Keyword:
+      switch (t.kw()) {
+        case Kw::k_color:
+        case Kw::k_colour:
+        case Kw::k_rgb:
+        case Kw::k_rgbf:
+        case Kw::k_rgbt:
+        case Kw::k_rgbft:
+        case Kw::k_srgb:
+        case Kw::k_srgbf:
+        case Kw::k_srgbt:
+        case Kw::k_srgbft:
+        case Kw::k_red:
+        case Kw::k_green:
+        case Kw::k_blue:
+        case Kw::k_filter:
+        case Kw::k_transmit:
+          return true;
+        default:
+          return in.starts_float(t);
+      }
+    default:
+      return false;
+  }
+}
+
+scene::PigmentPtr solid(const scene::Color& c) {
+  auto p = std::make_shared<scene::Pigment>();
+  p->color = c;
+  return p;
+}
+
+template <class T>
+bool take_identifier(Interpreter& in, ValueType type, std::shared_ptr<T>& target) {
+  Token t = in.peek();
+  if (t.kind != Tok::Ident) return false;
+  Value* v = in.lookup(t.index);
+  if (!v || v->type != type) return false;
+  in.next();
+  *target = *v->get<T>();
+  return true;
+}
+
+}  // namespace
+
+void Interpreter::skip_block(const Token& open, const std::string& what) {
+  if (!what.empty()) note_unsupported(open, what);
+  int depth = 1;
+  for (;;) {
+    Token t = next();
+    if (t.is(Sym::LBrace)) ++depth;
+    if (t.is(Sym::RBrace) && --depth == 0) return;
+    if (t.kind == Tok::End) fail(open, "unclosed '{' (end of file reached before its '}')");
+  }
+}
+
+scene::PigmentPtr Interpreter::parse_pigment(const Token& kw) {
+  expect_lbrace("pigment");
+  NestGuard guard(*this, kw);
+  auto p = std::make_shared<scene::Pigment>();
+  take_identifier(*this, ValueType::Pigment, p);
+  p->where = where(kw);
+  for (;;) {
+    Token t = next();
+    if (t.is(Sym::RBrace)) break;
+    if (t.kind == Tok::End) fail(kw, "unclosed '{' (end of file reached before its '}')");
+    if (try_transform(t, p->transform)) continue;
+    if (t.is(Kw::k_checker)) {
+      p->pattern = scene::PatternKind::Checker;
+      p->entries = {solid({0, 0, 1}), solid({0, 1, 0})};
+      for (int i = 0; i < 2; ++i) {
+        if (i == 1 && !accept(Sym::Comma)) {
+          if (!is_color_start(*this, peek()) && !peek().is(Kw::k_pigment)) break;
+        }
+        Token e = peek();
+        if (e.is(Kw::k_pigment)) {
+          next();
+          p->entries[i] = parse_pigment(e);
+        } else if (is_color_start(*this, e)) {
+          p->entries[i] = solid(parse_color());
+        } else {
+          break;
+        }
+      }
+      continue;
+    }
+    if (t.is(Kw::k_quick_color) || t.is(Kw::k_quick_colour)) {
+      parse_color();  // only used by low quality settings, which Strale does not have
+      continue;
+    }
+    if (t.kind == Tok::Keyword && is_unsupported_pattern(t.kw())) {
+      p->pattern = scene::PatternKind::Unsupported;
+      Token open = t;
+      skip_block(open, "pigment pattern '" + std::string(keyword_name(t.kw())) + "'");
+      break;
+    }
+    if (is_color_start(*this, t)) {
+      unget();
+      p->pattern = scene::PatternKind::Solid;
+      p->entries.clear();
+      p->color = parse_color();
+      continue;
+    }
+    if (t.kind == Tok::Keyword) {
+      switch (t.kw()) {
+        case Kw::k_turbulence:
+        case Kw::k_warp:
+        case Kw::k_octaves:
+        case Kw::k_omega:
+        case Kw::k_lambda:
+        case Kw::k_frequency:
+        case Kw::k_phase:
+        case Kw::k_color_map:
+        case Kw::k_colour_map:
+        case Kw::k_pigment_map:
+        case Kw::k_noise_generator:
+          not_supported(t, "'" + std::string(keyword_name(t.kw())) + "' in a pigment");
+        default:
+          break;
+      }
+    }
+    fail(t, "expected a colour, pattern or pigment modifier, found " + describe(t));
+  }
+  return p;
+}
+
+std::shared_ptr<const scene::Finish> Interpreter::parse_finish(const Token& kw) {
+  expect_lbrace("finish");
+  NestGuard guard(*this, kw);
+  auto f = std::make_shared<scene::Finish>();
+  take_identifier(*this, ValueType::Finish, f);
+  f->where = where(kw);
+  auto rgb = [](const scene::Color& c) { return scene::Color{c.r, c.g, c.b}; };
+  for (;;) {
+    Token t = next();
+    if (t.is(Sym::RBrace)) break;
+    if (t.kind == Tok::End) fail(kw, "unclosed '{' (end of file reached before its '}')");
+    if (t.kind != Tok::Keyword) fail(t, "expected a finish item, found " + describe(t));
+    switch (t.kw()) {
+      case Kw::k_ambient:
+        f->ambient = rgb(parse_color());
+        break;
+      case Kw::k_emission:
+        f->emission = rgb(parse_color());
+        break;
+      case Kw::k_diffuse:
+        f->diffuse = parse_float();
+        break;
+      case Kw::k_brilliance:
+        f->brilliance = parse_float();
+        break;
+      case Kw::k_specular:
+        f->specular = parse_float();
+        break;
+      case Kw::k_roughness:
+        f->roughness = parse_float();
+        break;
+      case Kw::k_phong:
+        f->phong = parse_float();
+        break;
+      case Kw::k_phong_size:
+        f->phong_size = parse_float();
+        break;
+      case Kw::k_metallic:
+        f->metallic = parse_float_optional(1.0);
+        break;
+      case Kw::k_crand:
+        f->crand = parse_float();
+        break;
+      case Kw::k_conserve_energy:
+        f->conserve_energy = parse_bool_optional();
+        break;
+      case Kw::k_reflection_exponent:
+        f->reflection_exponent = parse_float();
+        break;
+      case Kw::k_reflection: {
+        if (!accept(Sym::LBrace)) {
+          f->reflection_min = f->reflection_max = rgb(parse_color());
+          break;
+        }
+        Token open = last_;
+        scene::Color c1 = rgb(parse_color());
+        if (accept(Sym::Comma)) {
+          f->reflection_min = c1;
+          f->reflection_max = rgb(parse_color());
+        } else {
+          f->reflection_min = f->reflection_max = c1;
+        }
+        for (;;) {
+          Token r = next();
+          if (r.is(Sym::RBrace)) break;
+          if (r.is(Kw::k_fresnel))
+            f->reflection_fresnel = parse_bool_optional();
+          else if (r.is(Kw::k_falloff))
+            f->reflection_falloff = parse_float();
+          else if (r.is(Kw::k_exponent))
+            f->reflection_exponent = parse_float();
+          else if (r.is(Kw::k_metallic))
+            f->reflection_metallic = parse_float_optional(1.0);
+          else if (r.kind == Tok::End)
+            fail(open, "unclosed '{' (end of file reached before its '}')");
+          else
+            fail(r, "expected fresnel, falloff, exponent or metallic in reflection { }, found " +
+                        describe(r));
+        }
+        break;
+      }
+      case Kw::k_irid:
+      case Kw::k_subsurface: {
+        Token open = next();
+        if (!open.is(Sym::LBrace)) fail(open, "expected '{'");
+        skip_block(t, "finish '" + std::string(keyword_name(t.kw())) + "'");
+        break;
+      }
+      case Kw::k_ior:
+      case Kw::k_caustics:
+      case Kw::k_refraction:
+      case Kw::k_fade_distance:
+      case Kw::k_fade_power:
+        not_supported(t, "the obsolete finish item '" + std::string(keyword_name(t.kw())) +
+                             "' (use interior { })");
+      default:
+        fail(t, "expected a finish item, found " + describe(t));
+    }
+  }
+  return f;
+}
+
+scene::TexturePtr Interpreter::parse_texture(const Token& kw) {
+  expect_lbrace("texture");
+  NestGuard guard(*this, kw);
+  auto tex = std::make_shared<scene::Texture>();
+  take_identifier(*this, ValueType::Texture, tex);
+  tex->where = where(kw);
+  for (;;) {
+    Token t = next();
+    if (t.is(Sym::RBrace)) break;
+    if (t.kind == Tok::End) fail(kw, "unclosed '{' (end of file reached before its '}')");
+    scene::Transform tr;
+    if (try_transform(t, tr)) {
+      // A transform inside texture { } moves the patterns given so far.
+      if (tex->pigment) {
+        auto p = std::make_shared<scene::Pigment>(*tex->pigment);
+        p->transform = p->transform.then(tr);
+        tex->pigment = p;
+      }
+      continue;
+    }
+    if (t.kind == Tok::Keyword) {
+      switch (t.kw()) {
+        case Kw::k_pigment:
+          tex->pigment = parse_pigment(t);
+          continue;
+        case Kw::k_finish:
+          tex->finish = parse_finish(t);
+          continue;
+        case Kw::k_normal: {
+          expect_lbrace("normal");
+          skip_block(t, "normal");
+          continue;
+        }
+        case Kw::k_checker:
+        case Kw::k_tiles:
+        case Kw::k_material_map:
+        case Kw::k_texture_map:
+        case Kw::k_image_map:
+        case Kw::k_uv_mapping:
+          skip_block(kw, "texture pattern '" + std::string(keyword_name(t.kw())) + "'");
+          return tex;
+        default:
+          if (is_unsupported_pattern(t.kw())) {
+            skip_block(kw, "texture pattern '" + std::string(keyword_name(t.kw())) + "'");
+            return tex;
+          }
+      }
+    }
+    fail(t, "expected pigment, finish, normal or a transformation in texture { }, found " +
+                describe(t));
+  }
+  return tex;
+}
+
+std::shared_ptr<const scene::Interior> Interpreter::parse_interior(const Token& kw) {
+  expect_lbrace("interior");
+  NestGuard guard(*this, kw);
+  auto in = std::make_shared<scene::Interior>();
+  take_identifier(*this, ValueType::Interior, in);
+  for (;;) {
+    Token t = next();
+    if (t.is(Sym::RBrace)) break;
+    if (t.kind == Tok::End) fail(kw, "unclosed '{' (end of file reached before its '}')");
+    if (t.kind != Tok::Keyword) fail(t, "expected an interior item, found " + describe(t));
+    switch (t.kw()) {
+      case Kw::k_ior:
+        in->ior = parse_float();
+        break;
+      case Kw::k_caustics:
+        in->caustics = parse_float();
+        break;
+      case Kw::k_dispersion:
+        in->dispersion = parse_float();
+        break;
+      case Kw::k_dispersion_samples:
+        in->dispersion_samples = static_cast<int>(parse_float());
+        break;
+      case Kw::k_fade_distance:
+        in->fade_distance = parse_float();
+        break;
+      case Kw::k_fade_power:
+        in->fade_power = parse_float();
+        break;
+      case Kw::k_fade_color:
+      case Kw::k_fade_colour:
+        in->fade_color = parse_color();
+        break;
+      case Kw::k_media: {
+        expect_lbrace("media");
+        skip_block(t, "media");
+        break;
+      }
+      default:
+        fail(t, "expected an interior item, found " + describe(t));
+    }
+  }
+  return in;
+}
+
+}  // namespace strale::sdl

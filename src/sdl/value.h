@@ -1,0 +1,107 @@
+// The values the scene language computes with: numbers with 1-5 components, strings, and shared
+// references to scene elements (objects, textures, ...) and language entities (macros).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "scene/description.h"
+
+namespace strale::sdl {
+
+enum class ValueType : uint8_t {
+  None,
+  Float,
+  Vector,
+  Color,
+  String,
+  Object,
+  Light,
+  Pigment,
+  Finish,
+  Texture,
+  Interior,
+  Camera,
+  Transform,
+  Macro
+};
+
+const char* value_type_name(ValueType t);
+
+struct Macro {
+  int name = 0;
+  std::vector<int> params;
+  std::vector<bool> optional;
+  int file = 0;        // where the body starts
+  int body_index = 0;  // token index just after the parameter list
+  scene::SourceLocation where;
+};
+
+// The camera as the language builds it: the description's camera plus what later items need.
+struct CameraState {
+  scene::Camera camera;
+  scene::Vec3 sky{0, 1, 0};
+  scene::Vec3 look_at{0, 0, 1};
+  bool has_look_at = false;
+};
+
+using ValueRef =
+    std::variant<std::monostate, std::shared_ptr<const std::string>, scene::ObjectPtr,
+                 std::shared_ptr<const scene::Light>, scene::PigmentPtr,
+                 std::shared_ptr<const scene::Finish>, scene::TexturePtr,
+                 std::shared_ptr<const scene::Interior>, std::shared_ptr<const CameraState>,
+                 std::shared_ptr<const scene::Transform>, std::shared_ptr<const Macro>>;
+
+struct Value {
+  ValueType type = ValueType::None;
+  int dim = 0;  // number of components: 1 for floats, 2-5 for vectors, 5 for colours
+  double v[5] = {0, 0, 0, 0, 0};
+  ValueRef ref;
+
+  static Value number(double f) {
+    Value r;
+    r.type = ValueType::Float;
+    r.dim = 1;
+    r.v[0] = f;
+    return r;
+  }
+  static Value vector(const scene::Vec3& p) {
+    Value r;
+    r.type = ValueType::Vector;
+    r.dim = 3;
+    r.v[0] = p.x, r.v[1] = p.y, r.v[2] = p.z;
+    return r;
+  }
+  static Value color(const scene::Color& c) {
+    Value r;
+    r.type = ValueType::Color;
+    r.dim = 5;
+    r.v[0] = c.r, r.v[1] = c.g, r.v[2] = c.b, r.v[3] = c.f, r.v[4] = c.t;
+    return r;
+  }
+  static Value string(std::string s) {
+    Value r;
+    r.type = ValueType::String;
+    r.ref = std::make_shared<const std::string>(std::move(s));
+    return r;
+  }
+  template <class T>
+  static Value of(ValueType t, std::shared_ptr<const T> p) {
+    Value r;
+    r.type = t;
+    r.ref = std::move(p);
+    return r;
+  }
+  bool is_numeric() const {
+    return type == ValueType::Float || type == ValueType::Vector || type == ValueType::Color;
+  }
+  const std::string& str() const { return *std::get<std::shared_ptr<const std::string>>(ref); }
+  template <class T>
+  const std::shared_ptr<const T>& get() const {
+    return std::get<std::shared_ptr<const T>>(ref);
+  }
+};
+
+}  // namespace strale::sdl
