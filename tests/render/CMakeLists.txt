@@ -1,5 +1,13 @@
 add_library(strale_render_test_scenes STATIC scenes.cpp)
 target_link_libraries(strale_render_test_scenes PUBLIC strale_scene strale_options)
 
+add_executable(render_test shapes_test.cpp camera_test.cpp bvh_test.cpp shading_test.cpp
+                           render_test.cpp)
+target_link_libraries(render_test PRIVATE strale_render strale_render_test_scenes strale_image
+                      GTest::gtest_main)
+target_compile_definitions(render_test PRIVATE STRALE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(render_test)
+
+# Development probe: renders a built-in scene and compares it with a reference PNG.
 add_executable(render_probe probe.cpp)
 target_link_libraries(render_probe PRIVATE strale_render strale_render_test_scenes strale_image)

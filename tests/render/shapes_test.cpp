@@ -1,0 +1,339 @@
+// Closed-form checks of every primitive: hits, normals, inside tests and bounds.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "math/matrix.h"
+#include "shapes/box.h"
+#include "shapes/cone.h"
+#include "shapes/csg.h"
+#include "shapes/cylinder.h"
+#include "shapes/disc.h"
+#include "shapes/plane.h"
+#include "shapes/polygon.h"
+#include "shapes/smooth_triangle.h"
+#include "shapes/sphere.h"
+#include "shapes/transformed.h"
+#include "shapes/triangle.h"
+
+using namespace strale;
+using namespace strale::shapes;
+using math::Ray;
+using math::Vec3;
+
+namespace {
+
+constexpr double kInf = math::BBox::kInf;
+
+void expect_vec(const Vec3& a, const Vec3& b, double tol = 1e-9) {
+  EXPECT_NEAR(a.x, b.x, tol);
+  EXPECT_NEAR(a.y, b.y, tol);
+  EXPECT_NEAR(a.z, b.z, tol);
+}
+
+std::vector<double> all_ts(const Shape& s, const Ray& r) {
+  std::vector<Hit> hits;
+  s.intersect_all(r, kMinT, hits);
+  std::vector<double> ts;
+  for (const Hit& h : hits) ts.push_back(h.t);
+  std::sort(ts.begin(), ts.end());
+  return ts;
+}
+
+}  // namespace
+
+TEST(Quadratic, RootsOfTheNotesForm) {
+  double t0, t1;
+  // t^2 - 5t + 6 = 0 as a t^2 + 2 b t + c: a = 1, b = -2.5, c = 6.
+  ASSERT_EQ(solve_half_quadratic(1, -2.5, 6, t0, t1), 2);
+  EXPECT_DOUBLE_EQ(t0, 2);
+  EXPECT_DOUBLE_EQ(t1, 3);
+  EXPECT_EQ(solve_half_quadratic(1, 0, 1, t0, t1), 0);
+  ASSERT_EQ(solve_half_quadratic(1, -1, 1, t0, t1), 1);
+  EXPECT_DOUBLE_EQ(t0, 1);
+}
+
+TEST(Sphere, TwoRootsNearestFirst) {
+  Sphere s({0, 0, 5}, 2);
+  Hit h;
+  ASSERT_TRUE(s.intersect({{0, 0, 0}, {0, 0, 1}}, kMinT, kInf, h));
+  EXPECT_DOUBLE_EQ(h.t, 3);
+  expect_vec(h.normal, {0, 0, -1});
+  EXPECT_EQ(all_ts(s, {{0, 0, 0}, {0, 0, 1}}), (std::vector<double>{3, 7}));
+}
+
+TEST(Sphere, MissAndTangent) {
+  Sphere s({0, 0, 5}, 2);
+  Hit h;
+  EXPECT_FALSE(s.intersect({{3, 0, 0}, {0, 0, 1}}, kMinT, kInf, h));
+  // Tangent: the discriminant is zero, one point of contact at t = 5.
+  ASSERT_TRUE(s.intersect({{2, 0, 0}, {0, 0, 1}}, kMinT, kInf, h));
+  EXPECT_NEAR(h.t, 5, 1e-9);
+}
+
+TEST(Sphere, FromInsideOnlyPositiveRoot) {
+  Sphere s({0, 0, 0}, 1);
+  Hit h;
+  ASSERT_TRUE(s.intersect({{0, 0, 0}, {1, 0, 0}}, kMinT, kInf, h));
+  EXPECT_DOUBLE_EQ(h.t, 1);
+  expect_vec(h.normal, {1, 0, 0});  // outward, the tracer flips it to face the ray
+  EXPECT_TRUE(s.inside({0.5, 0, 0}));
+  EXPECT_FALSE(s.inside({1.5, 0, 0}));
+}
+
+TEST(Sphere, BehindTheRayIsNoHit) {
+  Sphere s({0, 0, -5}, 1);
+  Hit h;
+  EXPECT_FALSE(s.intersect({{0, 0, 0}, {0, 0, 1}}, kMinT, kInf, h));
+  EXPECT_TRUE(all_ts(s, {{0, 0, 0}, {0, 0, 1}}).empty());
+}
+
+TEST(Sphere, UnnormalisedDirectionGivesParameterNotDistance) {
+  Sphere s({0, 0, 10}, 1);
+  Hit h;
+  ASSERT_TRUE(s.intersect({{0, 0, 0}, {0, 0, 2}}, kMinT, kInf, h));
+  EXPECT_DOUBLE_EQ(h.t, 4.5);
+}
+
+TEST(Plane, NotesFormula) {
+  // Plane y = -1.5 (POV-Ray plane { y, -1.5 }): t = -(A S + D) / (A D).
+  Plane p({0, 1, 0}, -1.5);
+  Hit h;
+  Ray r{{0, 1, 0}, normalize(Vec3{0, -1, 1})};
+  ASSERT_TRUE(p.intersect(r, kMinT, kInf, h));
+  EXPECT_NEAR(h.t, 2.5 * std::sqrt(2.0), 1e-12);
+  expect_vec(h.normal, {0, 1, 0});
+  EXPECT_FALSE(p.intersect({{0, 1, 0}, {0, 1, 0}}, kMinT, kInf, h));  // away
+  EXPECT_FALSE(p.intersect({{0, 1, 0}, {1, 0, 0}}, kMinT, kInf, h));  // parallel
+  EXPECT_TRUE(p.inside({0, -2, 0}));
+  EXPECT_FALSE(p.inside({0, 0, 0}));
+}
+
+TEST(Plane, UnnormalisedNormalScalesDistance) {
+  Plane p({0, 0, 2}, 6);  // POV-Ray normalises: the plane z = 3
+  Hit h;
+  ASSERT_TRUE(p.intersect({{0, 0, 0}, {0, 0, 1}}, kMinT, kInf, h));
+  EXPECT_DOUBLE_EQ(h.t, 3);
+}
+
+TEST(Box, EntryExitAndNormals) {
+  Box b({-1, -1, -1}, {1, 2, 3});
+  Hit h;
+  ASSERT_TRUE(b.intersect({{0, 0, -5}, {0, 0, 1}}, kMinT, kInf, h));
+  EXPECT_DOUBLE_EQ(h.t, 4);
+  expect_vec(h.normal, {0, 0, -1});
+  EXPECT_EQ(all_ts(b, {{0, 0, -5}, {0, 0, 1}}), (std::vector<double>{4, 8}));
+  ASSERT_TRUE(b.intersect({{0, 0, 0}, {0, 1, 0}}, kMinT, kInf, h));  // from inside
+  EXPECT_DOUBLE_EQ(h.t, 2);
+  expect_vec(h.normal, {0, 1, 0});
+  EXPECT_FALSE(b.intersect({{5, 0, -5}, {0, 0, 1}}, kMinT, kInf, h));
+  EXPECT_TRUE(b.inside({0.5, 1.5, 2.5}));
+  EXPECT_FALSE(b.inside({0.5, 2.5, 2.5}));
+}
+
+TEST(Cylinder, SideAndCaps) {
+  auto c = make_cylinder({0, 0, 0}, {0, 2, 0}, 1, false);
+  Hit h;
+  ASSERT_TRUE(c->intersect({{-5, 1, 0}, {1, 0, 0}}, kMinT, kInf, h));
+  EXPECT_NEAR(h.t, 4, 1e-12);
+  expect_vec(h.normal, {-1, 0, 0});
+  ASSERT_TRUE(c->intersect({{0.5, 5, 0}, {0, -1, 0}}, kMinT, kInf, h));
+  EXPECT_NEAR(h.t, 3, 1e-12);
+  expect_vec(h.normal, {0, 1, 0});
+  EXPECT_EQ(all_ts(*c, {{0.5, 5, 0}, {0, -1, 0}}).size(), 2u);
+  EXPECT_TRUE(c->inside({0.2, 1, 0.2}));
+  EXPECT_FALSE(c->inside({0.2, 2.5, 0.2}));
+  auto open = make_cylinder({0, 0, 0}, {0, 2, 0}, 1, true);
+  EXPECT_FALSE(open->intersect({{0.5, 5, 0}, {0, -1, 0}}, kMinT, kInf, h));
+  BBox bb = c->bounds();
+  expect_vec(bb.lo, {-1, 0, -1});
+  expect_vec(bb.hi, {1, 2, 1});
+}
+
+TEST(Cone, SlantedSideNormal) {
+  // Apex at y = 1, base radius 1 at y = 0: the side is x + y = 1 in the xy plane.
+  Cone c({0, 0, 0}, 1, {0, 1, 0}, 0, false);
+  Hit h;
+  ASSERT_TRUE(c.intersect({{-5, 0.5, 0}, {1, 0, 0}}, kMinT, kInf, h));
+  EXPECT_NEAR(h.t, 4.5, 1e-12);
+  expect_vec(h.normal, normalize(Vec3{-1, 1, 0}), 1e-12);
+  ASSERT_TRUE(c.intersect({{0.5, -3, 0}, {0, 1, 0}}, kMinT, kInf, h));  // base disc
+  EXPECT_NEAR(h.t, 3, 1e-12);
+  expect_vec(h.normal, {0, -1, 0});
+  EXPECT_TRUE(c.inside({0, 0.5, 0.2}));
+  EXPECT_FALSE(c.inside({0.6, 0.5, 0}));
+}
+
+TEST(Disc, RingWithHole) {
+  Disc d({0, 0, 0}, {0, 0, -1}, 2, 1);
+  Hit h;
+  ASSERT_TRUE(d.intersect({{1.5, 0, -3}, {0, 0, 1}}, kMinT, kInf, h));
+  EXPECT_DOUBLE_EQ(h.t, 3);
+  EXPECT_FALSE(d.intersect({{0.5, 0, -3}, {0, 0, 1}}, kMinT, kInf, h));  // in the hole
+  EXPECT_FALSE(d.intersect({{2.5, 0, -3}, {0, 0, 1}}, kMinT, kInf, h));  // outside
+}
+
+TEST(Triangle, BarycentricInsideAndEdges) {
+  Triangle t({0, 0, 0}, {1, 0, 0}, {0, 1, 0});
+  Hit h;
+  ASSERT_TRUE(t.intersect({{0.2, 0.2, -1}, {0, 0, 1}}, kMinT, kInf, h));
+  EXPECT_DOUBLE_EQ(h.t, 1);
+  expect_vec(h.normal, {0, 0, 1});
+  EXPECT_FALSE(t.intersect({{0.6, 0.6, -1}, {0, 0, 1}}, kMinT, kInf, h));
+  EXPECT_FALSE(t.intersect({{-0.1, 0.2, -1}, {0, 0, 1}}, kMinT, kInf, h));
+  EXPECT_FALSE(t.inside({0.2, 0.2, 0}));
+}
+
+TEST(SmoothTriangle, InterpolatedNormal) {
+  SmoothTriangle t({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1});
+  Hit h;
+  ASSERT_TRUE(t.intersect({{0, 0, -1}, {0, 0, 1}}, kMinT, kInf, h));  // at vertex a
+  expect_vec(h.normal, {0, 0, 1}, 1e-12);
+  ASSERT_TRUE(t.intersect({{0.5, 0, -1}, {0, 0, 1}}, kMinT, kInf, h));  // mid a-b
+  Vec3 want = normalize(Vec3{0, 0, 1} * 0.5 + normalize(Vec3{1, 0, 1}) * 0.5);
+  expect_vec(h.normal, want, 1e-12);
+}
+
+TEST(Polygon, ConvexSquare) {
+  Polygon p({{0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}, {0, 0, 0}});
+  Hit h;
+  ASSERT_TRUE(p.intersect({{1, 1, -4}, {0, 0, 1}}, kMinT, kInf, h));
+  EXPECT_DOUBLE_EQ(h.t, 4);
+  EXPECT_NEAR(std::fabs(h.normal.z), 1, 1e-12);
+  EXPECT_FALSE(p.intersect({{3, 1, -4}, {0, 0, 1}}, kMinT, kInf, h));
+}
+
+TEST(Polygon, ConcaveNotch) {
+  // A "U": the notch between x = 1 and x = 2 above y = 1 is outside.
+  Polygon p({{0, 0, 0},
+             {3, 0, 0},
+             {3, 3, 0},
+             {2, 3, 0},
+             {2, 1, 0},
+             {1, 1, 0},
+             {1, 3, 0},
+             {0, 3, 0},
+             {0, 0, 0}});
+  EXPECT_TRUE(p.inside_2d({0.5, 2, 0}));
+  EXPECT_TRUE(p.inside_2d({2.5, 2, 0}));
+  EXPECT_TRUE(p.inside_2d({1.5, 0.5, 0}));
+  EXPECT_FALSE(p.inside_2d({1.5, 2, 0}));
+  EXPECT_FALSE(p.inside_2d({4, 2, 0}));
+}
+
+TEST(Polygon, TwoLoopsMakeAHole) {
+  // Outer square 0..4 and inner square 1..3, each closed by repeating its first point.
+  Polygon p({{0, 0, 0},
+             {4, 0, 0},
+             {4, 4, 0},
+             {0, 4, 0},
+             {0, 0, 0},
+             {1, 1, 0},
+             {3, 1, 0},
+             {3, 3, 0},
+             {1, 3, 0},
+             {1, 1, 0}});
+  EXPECT_TRUE(p.inside_2d({0.5, 0.5, 0}));
+  EXPECT_TRUE(p.inside_2d({3.5, 2, 0}));
+  EXPECT_FALSE(p.inside_2d({2, 2, 0}));
+  Hit h;
+  EXPECT_FALSE(p.intersect({{2, 2, -1}, {0, 0, 1}}, kMinT, kInf, h));
+  EXPECT_TRUE(p.intersect({{0.5, 2, -1}, {0, 0, 1}}, kMinT, kInf, h));
+}
+
+TEST(Polygon, SharedEdgeBelongsToExactlyOne) {
+  // Two squares sharing the edge x = 1: a point on it is inside exactly one of them.
+  Polygon left({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 0}});
+  Polygon right({{1, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}, {1, 0, 0}});
+  for (double y : {0.1, 0.5, 0.9}) {
+    Vec3 p{1, y, 0};
+    EXPECT_NE(left.inside_2d(p), right.inside_2d(p)) << y;
+  }
+}
+
+TEST(Polygon, TiltedPlaneAndUnclosedLoop) {
+  // Points in the plane x + z = 1, the loop left open (closed implicitly).
+  Polygon p({{0, 0, 1}, {1, 0, 0}, {1, 1, 0}, {0, 1, 1}});
+  Hit h;
+  ASSERT_TRUE(p.intersect({{0.5, 0.5, -3}, {0, 0, 1}}, kMinT, kInf, h));
+  EXPECT_NEAR(h.t, 3.5, 1e-12);
+  Polygon degenerate({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0, 0, 0}});
+  EXPECT_TRUE(degenerate.degenerate());
+}
+
+TEST(Transformed, ScaledSphereIsAnEllipsoid) {
+  auto t = math::Transform::scale({2, 1, 1}).then(math::Transform::translate({0, 0, 10}));
+  Transformed e(std::make_unique<Sphere>(Vec3{0, 0, 0}, 1), t);
+  Hit h;
+  ASSERT_TRUE(e.intersect({{-10, 0, 10}, {1, 0, 0}}, kMinT, kInf, h));
+  EXPECT_NEAR(h.t, 8, 1e-12);
+  expect_vec(h.normal, {-1, 0, 0}, 1e-12);
+  // On the ellipse x^2/4 + y^2 = 1 at x = sqrt(2): the normal is along (x/4, y).
+  double x = std::sqrt(2.0), y = std::sqrt(0.5);
+  ASSERT_TRUE(e.intersect({{x, -5, 10}, {0, 1, 0}}, kMinT, kInf, h));
+  EXPECT_NEAR(h.t, 5 - y, 1e-12);
+  expect_vec(h.normal, normalize(Vec3{x / 4, -y, 0}), 1e-12);
+  EXPECT_TRUE(e.inside({1.9, 0, 10}));
+  BBox b = e.bounds();
+  expect_vec(b.lo, {-2, -1, 9}, 1e-12);
+  expect_vec(b.hi, {2, 1, 11}, 1e-12);
+}
+
+TEST(Transformed, RotatedBox) {
+  // A unit cube rotated 45 degrees about y: its corner reaches x = sqrt(2).
+  auto t = math::Transform::rotate({0, 45, 0});
+  Transformed b(std::make_unique<Box>(Vec3{-1, -1, -1}, Vec3{1, 1, 1}), t);
+  Hit h;
+  ASSERT_TRUE(b.intersect({{-5, 0, 0}, {1, 0, 0}}, kMinT, kInf, h));
+  EXPECT_NEAR(h.t, 5 - std::sqrt(2.0), 1e-12);
+}
+
+namespace {
+std::vector<std::unique_ptr<Shape>> two_spheres() {
+  std::vector<std::unique_ptr<Shape>> v;
+  v.push_back(std::make_unique<Sphere>(Vec3{-0.5, 0, 0}, 1));
+  v.push_back(std::make_unique<Sphere>(Vec3{0.5, 0, 0}, 1));
+  return v;
+}
+const Ray kAlongX{{-5, 0, 0}, {1, 0, 0}};
+}  // namespace
+
+TEST(Csg, UnionKeepsEverySurface) {
+  Csg u(CsgOp::Union, two_spheres());
+  EXPECT_EQ(all_ts(u, kAlongX), (std::vector<double>{3.5, 4.5, 5.5, 6.5}));
+  Hit h;
+  ASSERT_TRUE(u.intersect(kAlongX, kMinT, kInf, h));
+  EXPECT_DOUBLE_EQ(h.t, 3.5);
+}
+
+TEST(Csg, MergeDropsInnerSurfaces) {
+  Csg m(CsgOp::Merge, two_spheres());
+  EXPECT_EQ(all_ts(m, kAlongX), (std::vector<double>{3.5, 6.5}));
+}
+
+TEST(Csg, IntersectionKeepsTheLens) {
+  Csg i(CsgOp::Intersection, two_spheres());
+  EXPECT_EQ(all_ts(i, kAlongX), (std::vector<double>{4.5, 5.5}));
+  Hit h;
+  ASSERT_TRUE(i.intersect(kAlongX, kMinT, kInf, h));
+  EXPECT_DOUBLE_EQ(h.t, 4.5);
+  EXPECT_TRUE(i.inside({0, 0, 0}));
+  EXPECT_FALSE(i.inside({-1, 0, 0}));
+}
+
+TEST(Csg, DifferenceIsIntersectionWithInverse) {
+  auto kids = two_spheres();
+  kids[1]->inverted = true;  // what the creation step does for difference
+  Csg d(CsgOp::Intersection, std::move(kids));
+  EXPECT_EQ(all_ts(d, kAlongX), (std::vector<double>{3.5, 4.5}));
+  Hit h;
+  ASSERT_TRUE(d.intersect(kAlongX, kMinT, kInf, h));
+  EXPECT_DOUBLE_EQ(h.t, 3.5);
+  ASSERT_TRUE(d.intersect(kAlongX, 4, kInf, h));
+  EXPECT_DOUBLE_EQ(h.t, 4.5);
+  // The inner surface of the cut: the normal of the removed sphere at x = -0.5.
+  expect_vec(h.normal, {-1, 0, 0});
+  EXPECT_TRUE(d.inside({-1, 0, 0}));
+  EXPECT_FALSE(d.inside({0, 0, 0}));
+}
