@@ -262,6 +262,62 @@ TEST(MeshIo, BadInputNamesFileAndLine) {
   EXPECT_NE(error_of(d2.file("x.xyz")).find("unknown mesh file extension"), std::string::npos);
 }
 
+TEST(MeshIo, DamagedFilesGiveErrorsNotCrashes) {
+  // Every format, damaged in many ways: each read either succeeds or throws MeshIoError.
+  Mesh m = mesh::make_sphere(5, 3);
+  m.set_edge_sharpness(0, 2.0f);
+  const std::pair<Format, const char*> formats[] = {{Format::Obj, "x.obj"},
+                                                    {Format::PlyAscii, "x.ply"},
+                                                    {Format::PlyBinary, "x.ply"},
+                                                    {Format::Off, "x.off"},
+                                                    {Format::Vrml, "x.wrl"}};
+  unsigned seed = 2024;
+  auto rnd = [&](std::size_t n) {
+    seed = seed * 1103515245u + 12345u;
+    return std::size_t(seed >> 8) % n;
+  };
+  const char junk[] = "-01.e9 x[]{}#\n\r/\"\0,";
+  int errors = 0, reads = 0;
+  for (const auto& [format, name] : formats) {
+    const std::string good = mesh_to_string(m, format);
+    for (int k = 0; k < 300; ++k) {
+      std::string bad = good;
+      switch (k % 4) {
+        case 0:
+          bad.resize(rnd(bad.size()));
+          break;
+        case 1:
+          for (int j = 0; j < 3; ++j) bad[rnd(bad.size())] = junk[rnd(sizeof junk - 1)];
+          break;
+        case 2:
+          bad.erase(rnd(bad.size()), rnd(40));
+          break;
+        default:
+          bad.insert(rnd(bad.size()), std::string(1 + rnd(4), junk[rnd(sizeof junk - 1)]));
+      }
+      try {
+        read_mesh_from(bad, format, name);
+        ++reads;
+      } catch (const MeshIoError& e) {
+        ++errors;
+        EXPECT_EQ(std::string(e.what()).rfind(name, 0), 0u) << e.what();
+      }
+    }
+  }
+  EXPECT_GT(errors, 500);
+  // Nesting and USE bombs are refused rather than exhausting the stack or memory.
+  std::string deep = "#VRML V2.0 utf8\n";
+  for (int i = 0; i < 5000; ++i) deep += "Group { children ";
+  EXPECT_THROW(read_mesh_from(deep, Format::Vrml, "deep.wrl"), MeshIoError);
+  std::string bomb =
+      "#VRML V2.0 utf8\nDEF A0 Shape { geometry IndexedFaceSet { coord Coordinate { point "
+      "[ 0 0 0, 1 0 0, 0 1 0 ] } coordIndex [ 0 1 2 ] } }\n";
+  for (int i = 1; i < 40; ++i)
+    bomb += "DEF A" + std::to_string(i) + " Group { children [ USE A" + std::to_string(i - 1) +
+            " USE A" + std::to_string(i - 1) + " ] }\n";
+  EXPECT_THROW(read_mesh_from(bomb, Format::Vrml, "bomb.wrl"), MeshIoError);
+}
+
 TEST(MeshIo, FailedWriteLeavesNothing) {
   TempDir dir;
   const Mesh m = mesh::make_cube();

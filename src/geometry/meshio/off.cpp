@@ -61,7 +61,8 @@ Mesh read_off(std::string_view text, const std::string& name) {
   if (nv < 0 || nf < 0 || nv >= (long long)mesh::kNone || nf >= (long long)mesh::kNone)
     c.error("bad vertex or face count");
   std::vector<Vec3> pos;
-  pos.reserve(std::size_t(std::min<long long>(nv, 1 << 24)));
+  pos.reserve(
+      std::size_t(std::min<long long>(nv, (long long)text.size() / 6)));  // a lie costs nothing
   for (long long i = 0; i < nv; ++i) {
     if (!next_line(c, w))
       c.error("file ends after " + std::to_string(i) + " of " + std::to_string(nv) + " vertices");

@@ -111,6 +111,12 @@ class Parser {
       return it->second;
     }
     if (t == "PROTO" || t == "EXTERNPROTO") c_.error(t + " is not supported");
+    if (depth_ >= kMaxDepth) c_.error("nodes nested too deeply");
+    struct Deeper {
+      int& d;
+      explicit Deeper(int& x) : d(++x) {}
+      ~Deeper() { --d; }
+    } deeper(depth_);
     if (t.empty() || is_punct(t[0]) || t[0] == '"') c_.error("expected a node, got '" + t + "'");
     auto n = std::make_shared<Node>();
     n->type = t;
@@ -178,8 +184,10 @@ class Parser {
     v.nodes.push_back(node_from(t));
   }
 
+  static constexpr int kMaxDepth = 1000;  // keeps hostile input from exhausting the stack
   TextCursor c_;
   std::map<std::string, NodePtr> defs_;
+  int depth_ = 0;
 };
 
 const Value* field(const Node& n, const char* name) {
@@ -257,15 +265,19 @@ Affine transform_of(const Node& n) {
 struct Collected {
   std::vector<Vec3> pos;
   FaceCollector faces;
+  std::size_t visits = 0;  // USE can repeat a subtree exponentially often: bounded
 };
 
 void collect(const Node& n, const Affine& m, Collected& out, const TextCursor& where,
              const std::string& name) {
+  if (++out.visits > 2'000'000) fail(name, n.line, "too many nodes once USE is expanded");
   if (n.type == "IndexedFaceSet") {
     const Value* coord = field(n, "coord");
     const Value* index = field(n, "coordIndex");
     if (!coord || coord->nodes.empty()) fail(name, n.line, "IndexedFaceSet without coord");
     const Value* point = field(*coord->nodes[0], "point");
+    if (out.pos.size() + (point ? point->numbers.size() / 3 : 0) > 100'000'000)
+      fail(name, n.line, "too many points once USE is expanded");
     const Index base = Index(out.pos.size());
     const std::size_t np = point ? point->numbers.size() / 3 : 0;
     if (point && point->numbers.size() % 3 != 0)
