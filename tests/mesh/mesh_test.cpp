@@ -243,6 +243,37 @@ TEST(Operations, TriangleListForRenderers) {
   }
 }
 
+TEST(Limit, LevelsForEdgeLength) {
+  const Mesh c = make_cube();  // edges of length 1
+  EXPECT_EQ(levels_for_edge_length(c, 2.0), 0);
+  EXPECT_EQ(levels_for_edge_length(c, 0.5), 1);
+  EXPECT_EQ(levels_for_edge_length(c, 0.3), 2);
+  EXPECT_EQ(levels_for_edge_length(c, 1e-9), 6);
+  EXPECT_EQ(levels_for_edge_length(c, 1e-9, 3), 3);
+  EXPECT_EQ(levels_for_edge_length(c, 0), 0);
+}
+
+TEST(Limit, CornerAndCreaseNormals) {
+  // A cube with all edges infinitely sharp stays a cube: corners keep their place and their
+  // normal is the diagonal; points on a crease lie on the cube's edge.
+  Mesh c = make_cube();
+  for (Index e = 0; e < c.num_edges(); ++e) c.set_edge_sharpness(e, kInfiniteSharpness);
+  const SubdivisionOptions o{Scheme::CatmullClark, BoundaryRule::EdgeAndCorner};
+  const Mesh s = subdivide(c, o, 2);
+  const LimitSurface l = limit_surface(s, o);
+  for (Index v = 0; v < 8; ++v) {
+    EXPECT_EQ(l.positions[v], c.position(v));
+    EXPECT_LT(length(l.normals[v] - math::normalize(c.position(v))), 1e-12);
+  }
+  for (Index v = 0; v < s.num_vertices(); ++v) {
+    const Vec3 a = math::abs(l.positions[v]);
+    int on_faces = (std::fabs(a.x - 0.5) < 1e-12) + (std::fabs(a.y - 0.5) < 1e-12) +
+                   (std::fabs(a.z - 0.5) < 1e-12);
+    EXPECT_GE(on_faces, 1) << v;  // the limit of a fully creased cube is the cube
+    EXPECT_GT(dot(l.normals[v], l.positions[v]), 0) << v;
+  }
+}
+
 TEST(Limit, MeshWithNgonsUsesOneStep) {
   // Limit of a control vertex equals the limit of its vertex point after one more step.
   const SubdivisionOptions o{Scheme::CatmullClark, BoundaryRule::EdgeAndCorner};

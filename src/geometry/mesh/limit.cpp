@@ -4,6 +4,7 @@
 // (Catmull-Clark) and Hoppe et al. (1994) (Loop).
 #include "geometry/mesh/limit.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -212,6 +213,16 @@ TriangleList subdivision_surface(const Mesh& control, const SubdivisionOptions& 
   LimitSurface s = limit_surface(m, options);
   if (to_limit) m.positions() = s.positions;
   return triangle_list(m, s.normals);
+}
+
+int levels_for_edge_length(const Mesh& control, double max_edge_length, int max_levels) {
+  double longest = 0;
+  for (Index e = 0; e < control.num_edges(); ++e)
+    longest = std::max(longest, length(control.position(control.edge_vertex(e, 1)) -
+                                       control.position(control.edge_vertex(e, 0))));
+  if (!(max_edge_length > 0) || longest <= max_edge_length) return 0;
+  const int levels = int(std::ceil(std::log2(longest / max_edge_length)));
+  return std::clamp(levels, 0, max_levels);
 }
 
 }  // namespace strale::mesh

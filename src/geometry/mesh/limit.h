@@ -39,4 +39,8 @@ TriangleList triangle_list(const Mesh& mesh, const std::vector<Vec3>& normals);
 TriangleList subdivision_surface(const Mesh& control, const SubdivisionOptions& options, int levels,
                                  bool to_limit = true);
 
+// Uniform levels after which the longest control edge, halved per level, is at most
+// `max_edge_length` (for choosing levels from a projected size); clamped to 0..max_levels.
+int levels_for_edge_length(const Mesh& control, double max_edge_length, int max_levels = 6);
+
 }  // namespace strale::mesh
