@@ -1,5 +1,8 @@
-// camera: POV-Ray 3.7's order-dependent placement rules, reduced to final location, direction,
-// up and right vectors.
+// camera: POV-Ray 3.7's placement rules, reduced to final location, direction, up and right.
+// Measured against POV-Ray 3.7 (scripts/sdl-camera-probe.py): items only set values; after the
+// block, look_at turns the final vectors (keeping their lengths), angle sets the direction's
+// length from the final right vector, and only then are the transformations applied, whatever
+// the order they were written in.
 #include <cmath>
 
 #include "sdl/interpreter.h"
@@ -39,20 +42,17 @@ std::shared_ptr<const CameraState> Interpreter::parse_camera(const Token& kw) {
     }
   }
   scene::Camera& c = s->camera;
+  Token look_at_token = kw;
   c.where = where(kw);
-  bool angle_set = c.angle > 0;
+  bool angle_set = false;
+  bool size_given = false;  // right or up written in this block
+  s->has_look_at = false;
+  scene::Transform transforms;
   for (;;) {
     Token t = next();
     if (t.is(Sym::RBrace)) break;
     if (t.kind == Tok::End) fail(kw, "unclosed '{' (end of file reached before its '}')");
-    scene::Transform tr;
-    if (try_transform(t, tr)) {
-      c.location = tr.point(c.location);
-      c.direction = tr.vector(c.direction);
-      c.up = tr.vector(c.up);
-      c.right = tr.vector(c.right);
-      continue;
-    }
+    if (try_transform(t, transforms)) continue;
     if (t.kind != Tok::Keyword) fail(t, "expected a camera item, found " + describe(t));
     switch (t.kw()) {
       case Kw::k_perspective:
@@ -92,20 +92,19 @@ std::shared_ptr<const CameraState> Interpreter::parse_camera(const Token& kw) {
         break;
       case Kw::k_right:
         c.right = parse_vector();
+        size_given = true;
         break;
       case Kw::k_up:
         c.up = parse_vector();
+        size_given = true;
         break;
       case Kw::k_sky:
         s->sky = parse_vector();
         break;
       case Kw::k_look_at: {
-        Token at = peek();
+        look_at_token = peek();
         s->look_at = parse_vector();
         s->has_look_at = true;
-        if (math::length(s->look_at - c.location) == 0)
-          fail(at, "look_at is the camera's location");
-        apply_look_at(*s, s->look_at);
         break;
       }
       case Kw::k_angle: {
@@ -143,10 +142,32 @@ std::shared_ptr<const CameraState> Interpreter::parse_camera(const Token& kw) {
         fail(t, "expected a camera item, found " + describe(t));
     }
   }
+  if (s->has_look_at) {
+    if (math::length(s->look_at - c.location) == 0)
+      fail(look_at_token, "look_at is the camera's location");
+    apply_look_at(*s, s->look_at);
+  }
   if (angle_set && c.angle > 0 && c.kind == scene::CameraKind::Perspective) {
     double len = 0.5 * math::length(c.right) / std::tan(c.angle * kPi / 360.0);
     c.direction = math::normalize(c.direction) * len;
   }
+  if (c.kind == scene::CameraKind::Orthographic) {
+    // POV-Ray 3.7 sizes an orthographic view like the perspective one at the look_at distance
+    // (look_at defaults to <0,0,1>); explicit right/up without angle are taken as the size.
+    double dist = math::length(s->look_at - c.location);
+    double scale = 1;
+    if (angle_set && c.angle > 0)
+      scale = 2 * dist * std::tan(c.angle * kPi / 360.0) / math::length(c.right);
+    else if (!size_given && math::length(c.direction) > 0)
+      scale = dist / math::length(c.direction);
+    c.right = c.right * scale;
+    c.up = c.up * scale;
+  }
+  c.location = transforms.point(c.location);
+  c.direction = transforms.vector(c.direction);
+  c.up = transforms.vector(c.up);
+  c.right = transforms.vector(c.right);
+  s->sky = transforms.vector(s->sky);
   return s;
 }
 

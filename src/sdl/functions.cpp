@@ -65,6 +65,20 @@ scene::Vec3 rotate_xyz(scene::Vec3 p, const scene::Vec3& deg) {
   return scene::Transform::rotate(deg).vector(p);
 }
 
+// Rotation of p about axis (left-handed, degrees) by the axis-angle matrix, rows applied to the
+// row vector p as POV-Ray composes its transforms.
+scene::Vec3 axis_rotate(const scene::Vec3& p, const scene::Vec3& axis, double deg) {
+  scene::Vec3 a = math::normalize(axis);
+  double r = deg * kPi / 180.0, c = std::cos(r), s = std::sin(r), k = 1 - c;
+  double m[3][3] = {
+      {a.x * a.x + c * (1 - a.x * a.x), a.x * a.y * k + a.z * s, a.x * a.z * k - a.y * s},
+      {a.x * a.y * k - a.z * s, a.y * a.y + c * (1 - a.y * a.y), a.y * a.z * k + a.x * s},
+      {a.x * a.z * k + a.y * s, a.y * a.z * k - a.x * s, a.z * a.z + c * (1 - a.z * a.z)}};
+  return {p.x * m[0][0] + p.y * m[1][0] + p.z * m[2][0],
+          p.x * m[0][1] + p.y * m[1][1] + p.z * m[2][1],
+          p.x * m[0][2] + p.y * m[1][2] + p.z * m[2][2]};
+}
+
 // POV-Ray's str(): width L (negative pads with zeros), precision P (negative: default 6 digits).
 std::string format_float(double v, int width, int precision) {
   char fmt[32], buf[512];
@@ -104,9 +118,13 @@ Value rgb_family(Interpreter& in, Kw k, const Token& at) {
       break;
   }
   if (k == Kw::k_srgb || k == Kw::k_srgbf || k == Kw::k_srgbt || k == Kw::k_srgbft) {
-    c.r = srgb_to_linear(c.r);
-    c.g = srgb_to_linear(c.g);
-    c.b = srgb_to_linear(c.b);
+    // As POV-Ray 3.7: sRGB is decoded, then expressed in the scene's assumed gamma.
+    const auto& g = in.scene_.settings.assumed_gamma;
+    if (!g) in.fail(at, "cannot use sRGB colours before assumed_gamma is set in global_settings");
+    auto conv = [&](double v) { return std::pow(srgb_to_linear(v), 1.0 / *g); };
+    c.r = conv(c.r);
+    c.g = conv(c.g);
+    c.b = conv(c.b);
   }
   apply_color_modifiers(in, c);
   return color_value(c);
@@ -444,7 +462,7 @@ bool builtin_value(Interpreter& in, const Token& t, Value& out) {
       auto p = a.vec(), axis = a.vec();
       double deg = a.f();
       a.close();
-      out = vec_value(scene::Transform::rotate_axis(axis, deg).vector(p));
+      out = vec_value(axis_rotate(p, axis, deg));
       return true;
     }
     case Kw::k_defined: {
