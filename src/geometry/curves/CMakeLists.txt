@@ -7,6 +7,7 @@ add_library(strale_curves STATIC
   curve_ops.cpp
   conics.cpp
   bezier.cpp
+  bernstein.cpp
   subdivision.cpp
   nurbs_surface.cpp
   surface_ops.cpp

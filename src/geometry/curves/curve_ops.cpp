@@ -167,26 +167,31 @@ std::pair<NurbsCurve, NurbsCurve> split(const NurbsCurve& c, double u) {
 }
 
 std::vector<BezierSegment> to_bezier(const NurbsCurve& c) {
-  NurbsCurve r = clamp_ends(c);
-  const int p = r.degree;
-  const std::vector<double> bp = breakpoints(r.knots, p, r.size());
-  for (size_t i = 1; i + 1 < bp.size(); ++i) {
-    const int m = knot_multiplicity(r.knots, bp[i]);
-    if (m < p) r = insert_knot(r, bp[i], p - m);
-  }
+  // Bezier point i of span [a, b] is the blossom f(a, ..., a, b, ..., b) with i arguments b:
+  // de Boor's triangle on the span's p+1 points, level r using the r-th argument. It needs only
+  // the local knots, so unclamped ends need no special care, and nothing is copied.
+  const int p = c.degree, n = c.size();
+  const std::vector<double>& t = c.knots;
   std::vector<BezierSegment> out;
-  // Segment i uses points i*p .. i*p + p; a knot of multiplicity p+1 would duplicate a point,
-  // so walk the knot vector instead of assuming the layout.
-  int first = 0;
-  for (size_t i = 0; i + 1 < bp.size(); ++i) {
-    // First index of knot bp[i+1]; the segment's points end just before it.
-    const int j = static_cast<int>(std::lower_bound(r.knots.begin(), r.knots.end(), bp[i + 1]) -
-                                   r.knots.begin());
-    first = j - p - 1;
+  Vec4 d[kMaxOrder];
+  for (int k = p; k < n; ++k) {
+    if (!(t[k] < t[k + 1])) continue;
     BezierSegment s;
-    s.points.assign(r.points.begin() + first, r.points.begin() + first + p + 1);
-    s.u0 = bp[i];
-    s.u1 = bp[i + 1];
+    s.u0 = t[k];
+    s.u1 = t[k + 1];
+    s.points.resize(p + 1);
+    for (int i = 0; i <= p; ++i) {
+      for (int j = 0; j <= p; ++j) d[j] = c.points[k - p + j];
+      for (int r = 1; r <= p; ++r) {
+        const double x = r <= p - i ? s.u0 : s.u1;
+        for (int j = p; j >= r; --j) {
+          const double lo = t[k - p + j], hi = t[k + 1 + j - r];
+          const double alpha = (x - lo) / (hi - lo);
+          d[j] = d[j - 1] * (1 - alpha) + d[j] * alpha;
+        }
+      }
+      s.points[i] = d[p];
+    }
     out.push_back(std::move(s));
   }
   return out;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "geometry/curves/bernstein.h"
 #include "geometry/curves/curve_ops.h"
 #include "geometry/curves/error.h"
 #include "geometry/curves/surface_ops.h"
@@ -194,23 +195,45 @@ void NurbsRenderer::end_curve() {
 }
 
 void NurbsRenderer::emit_curve(const NurbsCurve& c, bool homogeneous) {
+  // Each Bezier segment goes to power form once, c_k = C(p,k) sum_i (-1)^(k-i) C(k,i) P_i,
+  // so a vertex costs one Horner pass: no span search, no basis functions.
+  const int p = c.degree;
   std::vector<CurvePiece> pieces;
-  for (const BezierSegment& s : to_bezier(c)) curve_pieces(s.points, s.u0, s.u1, rule_, pieces);
+  Vec4 coef[kMaxOrder];
   float v[4];
-  for (const CurvePiece& p : pieces) {
-    if (begin_) begin_(Primitive::LineStrip);
-    const double du = (p.u1 - p.u0) / p.steps;
-    for (int i = 0; i <= p.steps; ++i) {
-      const double u = i == p.steps ? p.u1 : p.u0 + du * i;
-      const Vec4 h = c.point_h(u);
-      if (homogeneous) {
-        v[0] = float(h.x), v[1] = float(h.y), v[2] = float(h.z), v[3] = float(h.w);
-      } else {
-        v[0] = float(h.x / h.w), v[1] = float(h.y / h.w), v[2] = float(h.z / h.w);
+  for (const BezierSegment& s : to_bezier(c)) {
+    double binom_pk = 1;  // C(p, k)
+    for (int k = 0; k <= p; ++k) {
+      if (k > 0) binom_pk = binom_pk * (p - k + 1) / k;
+      Vec4 sum;
+      double binom_ki = 1;  // C(k, i)
+      for (int i = 0; i <= k; ++i) {
+        if (i > 0) binom_ki = binom_ki * (k - i + 1) / i;
+        sum += s.points[i] * (((k - i) % 2 ? -1.0 : 1.0) * binom_ki);
       }
-      if (vertex_) vertex_(v, homogeneous ? 4 : 3);
+      coef[k] = sum * binom_pk;
     }
-    if (end_) end_();
+    pieces.clear();
+    curve_pieces(s.points, s.u0, s.u1, rule_, pieces);
+    const double inv = 1.0 / (s.u1 - s.u0);
+    for (const CurvePiece& piece : pieces) {
+      if (begin_) begin_(Primitive::LineStrip);
+      const double du = (piece.u1 - piece.u0) / piece.steps;
+      for (int i = 0; i <= piece.steps; ++i) {
+        const double u = i == piece.steps ? piece.u1 : piece.u0 + du * i;
+        const double t = (u - s.u0) * inv;
+        Vec4 h = coef[p];
+        for (int k = p - 1; k >= 0; --k) h = h * t + coef[k];
+        if (homogeneous) {
+          v[0] = float(h.x), v[1] = float(h.y), v[2] = float(h.z), v[3] = float(h.w);
+        } else {
+          const double iw = 1.0 / h.w;
+          v[0] = float(h.x * iw), v[1] = float(h.y * iw), v[2] = float(h.z * iw);
+        }
+        if (vertex_) vertex_(v, homogeneous ? 4 : 3);
+      }
+      if (end_) end_();
+    }
   }
 }
 
@@ -287,6 +310,80 @@ void NurbsRenderer::end_trim() {
   current_loop_.clear();
 }
 
+void PatchGrid::evaluate(const BezierPatch& p, int pu, int pv, int nu_, int nv_) {
+  nu = nu_;
+  nv = nv_;
+  const int ou = pu + 1, ov = pv + 1;
+  const size_t n = static_cast<size_t>(nu + 1) * (nv + 1);
+  h.resize(n);
+  normal.resize(n);
+  // Contract the net in v first: for each v line, the columns' points and v-derivatives.
+  std::vector<Vec4> col(static_cast<size_t>(ou) * (nv + 1)), col_v(col.size());
+  double b[kMaxOrder], db[kMaxOrder];
+  for (int j = 0; j <= nv; ++j) {
+    bernstein(pv, static_cast<double>(j) / nv, b, db);
+    for (int a = 0; a < ou; ++a) {
+      Vec4 s, sv;
+      const Vec4* row = &p.net[static_cast<size_t>(a) * ov];
+      for (int c = 0; c < ov; ++c) {
+        s += row[c] * b[c];
+        sv += row[c] * db[c];
+      }
+      col[static_cast<size_t>(j) * ou + a] = s;
+      col_v[static_cast<size_t>(j) * ou + a] = sv;
+    }
+  }
+  for (int i = 0; i <= nu; ++i) {
+    bernstein(pu, static_cast<double>(i) / nu, b, db);
+    for (int j = 0; j <= nv; ++j) {
+      const Vec4* c = &col[static_cast<size_t>(j) * ou];
+      const Vec4* cv = &col_v[static_cast<size_t>(j) * ou];
+      Vec4 a, au, av;
+      for (int k = 0; k < ou; ++k) {
+        a += c[k] * b[k];
+        au += c[k] * db[k];
+        av += cv[k] * b[k];
+      }
+      // Rational quotient rule; the partials' scale (1 / range) does not change the normal.
+      const Vec3 pos = a.project();
+      const Vec3 du = au.xyz() - pos * au.w, dv = av.xyz() - pos * av.w;
+      Vec3 nrm = math::cross(du, dv);
+      if (math::length(nrm) <= 1e-12 * math::length(du) * math::length(dv)) nrm = {};
+      const size_t at = static_cast<size_t>(i) * (nv + 1) + j;
+      h[at] = a;
+      normal[at] = nrm;  // normalised (or replaced at a pole) below
+    }
+  }
+  // Degenerate normals (poles, collapsed edges): borrow the nearest good one in the grid.
+  for (size_t at = 0; at < n; ++at) {
+    const double l = math::length(normal[at]);
+    if (l > 0) {
+      normal[at] = normal[at] / l;
+      continue;
+    }
+    const int i = static_cast<int>(at / (nv + 1)), j = static_cast<int>(at % (nv + 1));
+    const int ii = i == nu ? i - 1 : i + 1, jj = j == nv ? j - 1 : j + 1;
+    const Vec3 alt = normal[static_cast<size_t>(ii) * (nv + 1) + jj];
+    normal[at] = math::normalize(alt);
+  }
+}
+
+void NurbsRenderer::emit_grid_vertex(const PatchGrid& g, int i, int j) {
+  const size_t at = static_cast<size_t>(i) * (g.nv + 1) + j;
+  const Vec3& nn = g.normal[at];
+  const float n[3] = {float(nn.x), float(nn.y), float(nn.z)};
+  if (normal_) normal_(n);
+  const Vec4& h = g.h[at];
+  float p[4];
+  if (surface_h_) {
+    p[0] = float(h.x), p[1] = float(h.y), p[2] = float(h.z), p[3] = float(h.w);
+  } else {
+    const double iw = 1.0 / h.w;
+    p[0] = float(h.x * iw), p[1] = float(h.y * iw), p[2] = float(h.z * iw);
+  }
+  if (vertex_) vertex_(p, surface_h_ ? 4 : 3);
+}
+
 void NurbsRenderer::emit_vertex(double u, double v) {
   const SurfacePoint sp = surface_.evaluate(u, v);
   const float n[3] = {float(sp.normal.x), float(sp.normal.y), float(sp.normal.z)};
@@ -321,19 +418,18 @@ void NurbsRenderer::emit_surface() {
     // Untrimmed: each patch its own grid of quad strips, as GLU emits it: patches by u
     // segment, v segments from the top down; strips run along v when the patch has at least
     // as many u steps as v steps, else along u.
+    PatchGrid grid;
     for (int r = 0; r < bp.segments_u; ++r)
       for (int sv = bp.segments_v - 1; sv >= 0; --sv) {
         const size_t k = static_cast<size_t>(r) * bp.segments_v + sv;
-        const BezierPatch& p = bp.patches[k];
         const int nu = nus[k], nv = nvs[k];
-        auto uat = [&](int i) { return i == nu ? p.u1 : p.u0 + (p.u1 - p.u0) * i / nu; };
-        auto vat = [&](int j) { return j == nv ? p.v1 : p.v0 + (p.v1 - p.v0) * j / nv; };
+        grid.evaluate(bp.patches[k], bp.degree_u, bp.degree_v, nu, nv);
         if (nu >= nv) {
           for (int i = 0; i < nu; ++i) {  // strips along v, one per u step
             if (begin_) begin_(Primitive::QuadStrip);
             for (int j = 0; j <= nv; ++j) {
-              emit_vertex(uat(i), vat(j));
-              emit_vertex(uat(i + 1), vat(j));
+              emit_grid_vertex(grid, i, j);
+              emit_grid_vertex(grid, i + 1, j);
             }
             if (end_) end_();
           }
@@ -341,8 +437,8 @@ void NurbsRenderer::emit_surface() {
           for (int j = nv - 1; j >= 0; --j) {  // strips along u, one per v step, top first
             if (begin_) begin_(Primitive::QuadStrip);
             for (int i = 0; i <= nu; ++i) {
-              emit_vertex(uat(i), vat(j + 1));
-              emit_vertex(uat(i), vat(j));
+              emit_grid_vertex(grid, i, j + 1);
+              emit_grid_vertex(grid, i, j);
             }
             if (end_) end_();
           }

@@ -56,6 +56,17 @@ enum class Primitive : unsigned {
   QuadStrip = 0x0008,
 };
 
+struct BezierPatch;
+
+// One Bezier patch evaluated on an (nu+1) x (nv+1) grid: homogeneous points and unit normals,
+// index i * (nv + 1) + j for the i-th u and j-th v line.
+struct PatchGrid {
+  int nu = 0, nv = 0;
+  std::vector<Vec4> h;
+  std::vector<Vec3> normal;
+  void evaluate(const BezierPatch& p, int degree_u, int degree_v, int nu, int nv);
+};
+
 class NurbsRenderer {
  public:
   using BeginCallback = std::function<void(Primitive)>;
@@ -115,6 +126,7 @@ class NurbsRenderer {
   void emit_curve(const NurbsCurve& c, bool homogeneous);
   void emit_surface();
   void emit_vertex(double u, double v);
+  void emit_grid_vertex(const PatchGrid& g, int i, int j);
 };
 
 }  // namespace strale::curves
