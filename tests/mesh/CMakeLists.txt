@@ -7,6 +7,7 @@ add_executable(mesh_test
   mesh_test.cpp
   meshio_test.cpp
   tool_test.cpp
+  vrml_grammar_test.cpp
 )
 target_link_libraries(mesh_test PRIVATE strale_meshio GTest::gtest_main)
 if(STRALE_OSD_CPU AND STRALE_OSD_INCLUDE)

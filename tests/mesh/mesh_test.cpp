@@ -119,7 +119,9 @@ TEST(Primitives, ClosedOutwardAndOfTheRightShape) {
     EXPECT_EQ(c.m.stats().boundary_loops, 0u);
     const double v = volume(c.m);
     EXPECT_GT(v, 0) << "faces must point outward";
-    if (c.volume > 0) EXPECT_NEAR(v, c.volume, 0.01 * c.volume);
+    if (c.volume > 0) {
+      EXPECT_NEAR(v, c.volume, 0.01 * c.volume);
+    }
   }
   // Platonic solids: all vertices on the sphere of radius 0.5.
   for (const Mesh& m : {make_tetrahedron(), make_octahedron(), make_icosahedron()})
@@ -146,6 +148,8 @@ TEST(Operations, TriangulateKeepsShapeAndTopology) {
     for (char s : sel) selected += s;
     EXPECT_EQ(selected, mode == TriangulateMode::Fan ? 2 : 4);  // the notes' four triangles
   }
+  Selection wrong(3, 1);
+  EXPECT_THROW(triangulate(c, TriangulateMode::Fan, &wrong), MeshError);
 }
 
 TEST(Operations, SelectByNormalAndPlane) {

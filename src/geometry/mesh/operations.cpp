@@ -52,6 +52,7 @@ void copy_creases(const Mesh& from, Mesh& to, const std::vector<Index>* vertex_m
 }
 
 Mesh triangulate(const Mesh& m, TriangulateMode mode, Selection* selection) {
+  if (selection) check_selection(m, *selection);
   std::vector<Vec3> pos = m.positions();
   FaceList out;
   Selection sel;
