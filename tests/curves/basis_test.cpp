@@ -92,6 +92,10 @@ TEST(Basis, DerivativesEqualFiniteDifferences) {
             const double scale = 1 + std::fabs(d[k * (p + 1) + r]);
             EXPECT_NEAR(d[k * (p + 1) + r], fd, 1e-5 * scale) << "k=" << k << " p=" << p;
           }
+          double b1[sc::kMaxOrder], d1[sc::kMaxOrder];
+          sc::basis_first_derivatives(knots, s, p, u, b1, d1);
+          EXPECT_NEAR(b1[r], d[r], 1e-14);
+          EXPECT_NEAR(d1[r], d[(p + 1) + r], 1e-10 * (1 + std::fabs(d1[r])));
           if (p <= order) {
             EXPECT_EQ(d[(p + 1) * (p + 1) + r], 0.0);  // beyond the degree
           }

@@ -98,6 +98,38 @@ TEST(Midpoint, MSixStaysAVisibleDistanceFromTheCubic) {
               d6_finer, d8);
 }
 
+// Where the notes' claim comes from: one step with M = 6 puts every old point exactly onto the
+// cubic B-spline of the polygon (its limit-position mask). The next step starts from the new
+// polygon, whose spline is a different curve, so the iterates drift away from the first one.
+TEST(Midpoint, OneStepOfMSixPutsTheOldPointsOnTheSpline) {
+  const auto spline = closed_bspline(kPolygon, 3);
+  const auto q = sc::subdivide(kPolygon, {sc::Scheme::Midpoint, 1, true, 6});
+  for (size_t i = 0; i < kPolygon.size(); ++i)
+    EXPECT_LT(strale::math::length(q[2 * i] - spline.point(wrap(2.0 + i, 3, 7))), 1e-13);
+  // ... and the edge midpoints are not on it.
+  EXPECT_GT(strale::math::length(q[1] - spline.point(wrap(2.5, 3, 7))), 1e-2);
+}
+
+// Open polylines with M = 8 keep their ends and converge to the uniform cubic B-spline of
+// the polygon extended by the reflected points 2 P_0 - P_1 and 2 P_n - P_{n-1}.
+TEST(Midpoint, OpenMEightIsTheCubicWithReflectedEnds) {
+  const std::vector<Vec3> p(kPolygon.begin(), kPolygon.end() - 1);
+  std::vector<Vec3> ext = {p[0] * 2 - p[1]};
+  ext.insert(ext.end(), p.begin(), p.end());
+  ext.push_back(p.back() * 2 - p[p.size() - 2]);
+  const auto spline = sc::NurbsCurve::make(3, sc::uniform_knots(int(ext.size()), 3), ext);
+  const int levels = 4;
+  const auto q = sc::subdivide(p, {sc::Scheme::Midpoint, levels, false, 8});
+  const double h = std::ldexp(1.0, -levels);
+  for (size_t k = 0; k < q.size(); ++k) {
+    const Vec3 before = k == 0 ? q[0] * 2 - q[1] : q[k - 1];
+    const Vec3 after = k + 1 == q.size() ? q[k] * 2 - q[k - 1] : q[k + 1];
+    const Vec3 limit = (before + q[k] * 4 + after) / 6;
+    // Extended point j (original index j - 1) is centred at parameter j + 2.
+    EXPECT_LT(strale::math::length(limit - spline.point(3 + k * h)), 1e-12) << k;
+  }
+}
+
 TEST(Midpoint, OpenPolylinesKeepTheirEnds) {
   const std::vector<Vec3> p(kPolygon.begin(), kPolygon.end() - 1);
   for (double m : {6.0, 8.0}) {

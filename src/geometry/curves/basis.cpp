@@ -90,4 +90,31 @@ void basis_derivatives(std::span<const double> knots, int span, int p, double u,
   }
 }
 
+void basis_first_derivatives(std::span<const double> knots, int span, int p, double u, double* out,
+                             double* d) {
+  if (p == 0) {
+    out[0] = 1;
+    d[0] = 0;
+    return;
+  }
+  // Degree p - 1 first: lower[r] = N_{span-p+1+r, p-1}(u), r = 0..p-1.
+  double lower[kMaxOrder];
+  basis_functions(knots, span, p - 1, u, lower);
+  for (int r = 0; r <= p; ++r) {
+    const int i = span - p + r;
+    // N_{i,p-1} is lower[r-1], N_{i+1,p-1} is lower[r] (when inside the span's triangle).
+    const double a = r > 0 ? lower[r - 1] / (knots[i + p] - knots[i]) : 0;
+    const double b = r < p ? lower[r] / (knots[i + p + 1] - knots[i + 1]) : 0;
+    d[r] = p * (a - b);
+  }
+  // Degree p from the same lower row: N_{i,p} = w_i N_{i,p-1} + (1 - w_{i+1}) N_{i+1,p-1}.
+  for (int r = 0; r <= p; ++r) {
+    const int i = span - p + r;
+    const double a = r > 0 ? (u - knots[i]) / (knots[i + p] - knots[i]) * lower[r - 1] : 0;
+    const double b =
+        r < p ? (knots[i + p + 1] - u) / (knots[i + p + 1] - knots[i + 1]) * lower[r] : 0;
+    out[r] = a + b;
+  }
+}
+
 }  // namespace strale::curves

@@ -22,4 +22,9 @@ void basis_functions(std::span<const double> knots, int span, int p, double u, d
 void basis_derivatives(std::span<const double> knots, int span, int p, double u, int n,
                        double* ders);
 
+// The common case n = 1, cheaper: out[r] = N_{span-p+r,p}(u) and d[r] its first derivative,
+// from p (N_{i,p-1} / (u_{i+p} - u_i) - N_{i+1,p-1} / (u_{i+p+1} - u_{i+1})).
+void basis_first_derivatives(std::span<const double> knots, int span, int p, double u, double* out,
+                             double* d);
+
 }  // namespace strale::curves

@@ -78,10 +78,10 @@ namespace {
 SurfacePoint partials(const NurbsSurface& s, double u, double v) {
   const int su = find_span(s.knots_u, s.degree_u, s.count_u, u);
   const int sv = find_span(s.knots_v, s.degree_v, s.count_v, v);
-  const int wu = s.degree_u + 1, wv = s.degree_v + 1;
+  const int wu = kMaxOrder, wv = kMaxOrder;  // row 0: values, row 1: first derivatives
   double du[2 * kMaxOrder], dv[2 * kMaxOrder];
-  basis_derivatives(s.knots_u, su, s.degree_u, u, 1, du);
-  basis_derivatives(s.knots_v, sv, s.degree_v, v, 1, dv);
+  basis_first_derivatives(s.knots_u, su, s.degree_u, u, du, du + wu);
+  basis_first_derivatives(s.knots_v, sv, s.degree_v, v, dv, dv + wv);
   Vec4 a, au, av;  // homogeneous point and its partials
   for (int i = 0; i <= s.degree_u; ++i) {
     const Vec4* row =
