@@ -202,5 +202,26 @@ TEST(OsdLoop, CreasesSharpAndSemiSharp) {
   }
 }
 
+TEST(OsdModelled, WalkThroughAndExtrudedMeshes) {
+  // The notes' control mesh (centre-triangulated cube, top extruded twice): valences 3 to 8.
+  Mesh egg = triangulate(make_cube(), TriangulateMode::Centre);
+  Selection top = select_by_normal(egg, {0, 1, 0});
+  for (int k = 0; k < 2; ++k) {
+    egg = extrude(egg, top, {0.5});
+    top.resize(egg.num_faces(), 0);
+  }
+  for (int l = 1; l <= 3; ++l) {
+    compare(egg, kLoop, l);
+    compare(egg, kCC, l);  // Catmull-Clark on triangles
+  }
+  // A beveled cylinder: quads and heptagons together, with a creased rim.
+  Mesh cyl = make_cylinder(7);
+  Selection cap = select_by_normal(cyl, {0, 1, 0});
+  cyl = extrude(cyl, cap, {0.3, 0.4});
+  cap.resize(cyl.num_faces(), 0);
+  crease_selection_border(cyl, cap, 1.5f);
+  for (int l = 1; l <= 3; ++l) compare(jitter(cyl), kCC, l);
+}
+
 }  // namespace
 }  // namespace strale::mesh
