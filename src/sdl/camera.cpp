@@ -20,7 +20,12 @@ void apply_look_at(CameraState& s, const scene::Vec3& target) {
   double dl = math::length(c.direction), ul = math::length(c.up), rl = math::length(c.right);
   double handed = math::dot(math::cross(c.up, c.direction), c.right);
   scene::Vec3 d = math::normalize(target - c.location);
-  scene::Vec3 r = math::normalize(math::cross(s.sky, d));
+  scene::Vec3 rs = math::cross(s.sky, d);
+  if (math::length(rs) == 0) {  // sky along the view: POV-Ray keeps right and up as they are
+    c.direction = d * dl;
+    return;
+  }
+  scene::Vec3 r = math::normalize(rs);
   scene::Vec3 u = math::normalize(math::cross(d, r));
   c.direction = d * dl;
   c.right = r * (handed > 0 ? rl : -rl);

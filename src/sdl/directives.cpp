@@ -129,9 +129,11 @@ void Interpreter::do_declare(const Token& kw, bool local) {
   if (accept_raw(Sym::LBracket)) not_supported(n, "assigning to an array element");
   expect(Sym::Equal, ("after '" + ident_name(n) + "'").c_str());
   Value v = parse_rvalue();
-  if (v.is_numeric() || v.type == ValueType::String) {
-    if (!accept(Sym::Semicolon))
-      warn(n, "a #declare of a float, vector, colour or string should end with ';'");
+  if (v.is_numeric()) {
+    // POV-Ray 3.5 and later require the ';' after floats, vectors and colours.
+    if (!accept(Sym::Semicolon) && scene_.language_version >= 3.5)
+      fail(peek(), "expected ';' after the value of '" + ident_name(n) +
+                       "' (a #declare of a float, vector or colour needs one)");
   } else {
     accept_raw(Sym::Semicolon);
   }

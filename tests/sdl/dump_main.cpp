@@ -31,10 +31,17 @@ int main(int argc, char** argv) {
   std::string file;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
-    if (a == "-s")
+    // Also the few POV-Ray style options scripts/parse-stats.py passes to a parse-only tool.
+    if (a == "-s" || a == "--parse-only")
       stats_only = true;
-    else if (a.rfind("-L", 0) == 0)
+    else if (a.rfind("-L", 0) == 0 || a.rfind("+L", 0) == 0)
       opt.library_paths.push_back(a.substr(2));
+    else if (a.rfind("+I", 0) == 0)
+      file = a.substr(2);
+    else if (a.rfind("+W", 0) == 0)
+      opt.image_width = std::stoi(a.substr(2));
+    else if (a.rfind("+H", 0) == 0)
+      opt.image_height = std::stoi(a.substr(2));
     else
       file = a;
   }
