@@ -34,8 +34,8 @@ class Bvh {
   // Nearest hit in (tmin, tmax).
   bool intersect(const RayInfo& ri, double tmin, double tmax, Hit& hit,
                  TestCounters* counters) const;
-  // Any hit in (tmin, tmax) accepted by the filter (for shadow rays); the filter may also record
-  // transparent occluders. Returns true as soon as the filter says "opaque".
+  // Any hit in (tmin, tmax) accepted by filter(hit, top_level_shape) (for shadow rays); the filter
+  // may also record transparent occluders. Returns true as soon as the filter says "opaque".
   template <class Filter>
   bool occluded(const RayInfo& ri, double tmin, double tmax, Filter&& filter,
                 TestCounters* counters) const;
@@ -98,7 +98,7 @@ bool Bvh::occluded(const RayInfo& ri, double tmin, double tmax, Filter&& filter,
           if (counters) ++counters->tests[int(s->kind())];
           if (s->intersect(ri.ray, tmin, tmax, h)) {
             if (counters) ++counters->hits[int(s->kind())];
-            if (filter(h)) return true;
+            if (filter(h, s)) return true;
           }
         }
       } else {

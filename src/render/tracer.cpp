@@ -110,7 +110,7 @@ Rgb Tracer::light_through(const Vec3& p, const Vec3& dir, double dist, size_t li
   }
   bool transparent = false;
   const Shape* blocker = nullptr;
-  auto opaque = [&](const Hit& hit) {
+  auto opaque = [&](const Hit& hit, const Shape* top) {
     if (hit.shape->no_shadow) return false;
     if (!hit.shape->material->opaque) {
       const auto& col = hit.shape->material->pigment->evaluate(ray.at(hit.t));
@@ -119,7 +119,7 @@ Rgb Tracer::light_through(const Vec3& p, const Vec3& dir, double dist, size_t li
         return false;
       }
     }
-    blocker = hit.shape;
+    blocker = top;  // the cache re-tests in world space: never a leaf inside a transform
     return true;
   };
   bool blocked = false;
@@ -127,7 +127,7 @@ Rgb Tracer::light_through(const Vec3& p, const Vec3& dir, double dist, size_t li
     ++st.tests.tests[int(s->kind())];
     if (s->intersect(ray, tmin, tmax, h)) {
       ++st.tests.hits[int(s->kind())];
-      if (opaque(h)) {
+      if (opaque(h, s)) {
         blocked = true;
         blocker = s;
         break;
@@ -139,8 +139,7 @@ Rgb Tracer::light_through(const Vec3& p, const Vec3& dir, double dist, size_t li
     blocked = scene_.bvh.occluded(ri, tmin, tmax, opaque, &st.tests);
   }
   if (blocked) {
-    // Cache the top-level shape when the blocker is a bare root, else the leaf (still valid:
-    // a leaf hit test is the same question).
+    // Remember the top-level occluder: the next shadow ray of this light tests it first.
     shadow_cache_[li] = blocker;
     ++st.shadow_hits;
     return {};

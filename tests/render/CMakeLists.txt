@@ -11,3 +11,7 @@ gtest_discover_tests(render_test)
 # Development probe: renders a built-in scene and compares it with a reference PNG.
 add_executable(render_probe probe.cpp)
 target_link_libraries(render_probe PRIVATE strale_render strale_render_test_scenes strale_image)
+if(TARGET strale_sdl)
+  target_link_libraries(render_probe PRIVATE strale_sdl)
+  target_compile_definitions(render_probe PRIVATE STRALE_HAVE_SDL)
+endif()

@@ -71,7 +71,7 @@ TEST_P(BvhRandom, NearestHitEqualsBruteForce) {
       EXPECT_EQ(a.t, b.t);
       EXPECT_EQ(a.shape, b.shape);
       // Any-hit agrees too, on the segment up to just past the nearest hit.
-      auto any = [](const shapes::Hit&) { return true; };
+      auto any = [](const shapes::Hit&, const shapes::Shape*) { return true; };
       EXPECT_TRUE(
           bvh.occluded(accel::RayInfo(r), shapes::kMinT, a.t * 1.0001 + 1e-9, any, nullptr));
       EXPECT_FALSE(bvh.occluded(accel::RayInfo(r), shapes::kMinT, a.t * 0.9999, any, nullptr));

@@ -10,8 +10,13 @@
 
 #include "image/compare.h"
 #include "image/image_io.h"
+#include "render/build.h"
 #include "render/render.h"
+#include "render/tracer.h"
 #include "scenes.h"
+#ifdef STRALE_HAVE_SDL
+#include "sdl/parse.h"
+#endif
 
 using namespace strale;
 
@@ -40,7 +45,57 @@ int main(int argc, char** argv) {
       diff = a;
     }
   }
-  scene::Scene sc = render::test::ex3();
+  scene::Scene sc;
+  std::string which = argv[1];
+  if (which == "ex3") {
+    sc = render::test::ex3();
+  } else {
+#ifdef STRALE_HAVE_SDL
+    try {
+      sdl::ParseOptions po;
+      po.image_width = opt.width;
+      po.image_height = opt.height;
+      po.warning_stream = [](const std::string& w) { std::fprintf(stderr, "%s\n", w.c_str()); };
+      sc = sdl::parse_file(which, po);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s\n", e.what());
+      return 1;
+    }
+#else
+    std::fprintf(stderr, "built without the scene language\n");
+    return 1;
+#endif
+  }
+  opt.warning = [](const std::string& w) { std::fprintf(stderr, "warning: %s\n", w.c_str()); };
+  if (const char* px = std::getenv("PROBE_PIXEL")) {
+    // Debug one pixel: the primary hit and what the shadow ray meets.
+    int x = 0, y = 0;
+    std::sscanf(px, "%d,%d", &x, &y);
+    auto rs = render::build_scene(sc, nullptr);
+    render::Tracer tr(*rs);
+    render::ThreadStats ts;
+    double u, v;
+    render::CameraModel::pixel_to_uv(x + 0.5, y + 0.5, opt.width, opt.height, u, v);
+    math::Ray ray = rs->camera.ray(u, v);
+    shapes::Hit h;
+    if (tr.nearest(ray, 0, 1e30, h, ts)) {
+      math::Vec3 p = ray.at(h.t);
+      std::printf("hit t=%g at <%g,%g,%g> n=<%g,%g,%g> kind %s\n", h.t, p.x, p.y, p.z, h.normal.x,
+                  h.normal.y, h.normal.z, shapes::shape_kind_name(h.shape->kind()));
+      for (const auto& l : rs->lights) {
+        math::Vec3 d = normalize(l.location - p);
+        shapes::Hit s;
+        if (tr.nearest({p, d}, render::spawn_epsilon(p), length(l.location - p), s, ts)) {
+          math::Vec3 q = p + d * s.t;
+          std::printf("  shadow hit t=%g at <%g,%g,%g> kind %s\n", s.t, q.x, q.y, q.z,
+                      shapes::shape_kind_name(s.shape->kind()));
+        } else {
+          std::printf("  lit\n");
+        }
+      }
+    }
+    return 0;
+  }
   render::RenderStats st;
   auto t0 = std::chrono::steady_clock::now();
   image::Image img = render::render(sc, opt, &st);
