@@ -251,7 +251,9 @@ Mesh weld(const Mesh& m, double tolerance) {
     }
     if (fv.size() >= 3) out.add(std::span<const Index>(fv));
   }
-  return Mesh::from_faces(std::move(pos), out.sizes, out.verts);
+  Mesh r = Mesh::from_faces(std::move(pos), out.sizes, out.verts);
+  copy_creases(m, r, &map);
+  return r;
 }
 
 std::vector<Vec3> vertex_normals(const Mesh& m) {
