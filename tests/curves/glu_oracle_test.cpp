@@ -115,11 +115,12 @@ std::vector<st::Settings> curve_settings() {
     out.push_back(s);
   }
   // Mesa reads GLU_SAMPLING_TOLERANCE (not the parametric one) for curves under
-  // GLU_PARAMETRIC_ERROR; setting both equal makes the two rules the same.
+  // GLU_PARAMETRIC_ERROR; the parametric tolerance here differs to show the quirk mode does too.
   for (float tol : {10.0f, 0.5f, 0.02f}) {
     st::Settings s;
     s.method = GLU_PARAMETRIC_ERROR;
-    s.sampling_tolerance = s.parametric_tolerance = tol;
+    s.sampling_tolerance = tol;
+    s.parametric_tolerance = tol * 3;
     out.push_back(s);
   }
   // A perspective view and a non-square viewport.

@@ -133,6 +133,13 @@ void curve_pieces(const std::vector<Vec4>& bezier, double u0, double u1, const S
   const double* m = object_space(rule.method) ? identity : rule.matrix;
   std::vector<Vec4> screen(bezier.size());
   for (size_t i = 0; i < bezier.size(); ++i) screen[i] = transform(m, bezier[i]);
+  if (rule.mesa_quirks && !path_length(rule.method)) {
+    // Mesa's curves read the sampling tolerance for the parametric error too.
+    SamplingRule mesa = rule;
+    mesa.parametric_tolerance = rule.sampling_tolerance;
+    curve_pieces_rec(screen, u0, u1, mesa, rule.max_subdivisions, out);
+    return;
+  }
   curve_pieces_rec(screen, u0, u1, rule, rule.max_subdivisions, out);
 }
 
