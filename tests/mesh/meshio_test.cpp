@@ -116,6 +116,17 @@ TEST(MeshIo, ReadsCommonVariants) {
   EXPECT_EQ(a.face_vertices(1)[2], 3u);
   write_text(dir.file("v.off"), "OFF\n# c\n4 1 4\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3 255 0 0\n");
   EXPECT_EQ(read_mesh(dir.file("v.off")).num_faces(), 1u);
+  // Files with DOS line ends read the same as with Unix ones.
+  const Mesh m = sample();
+  for (auto [format, name] : {std::pair{Format::Obj, "d.obj"},
+                              {Format::Off, "d.off"},
+                              {Format::PlyAscii, "d.ply"},
+                              {Format::Vrml, "d.wrl"}}) {
+    std::string unix_text = mesh_to_string(m, format), dos;
+    for (char ch : unix_text) dos += ch == '\n' ? std::string("\r\n") : std::string(1, ch);
+    write_text(dir.file(name), dos);
+    expect_same(m, read_mesh(dir.file(name)));
+  }
   // Big-endian binary PLY with float coordinates, an extra property and element.
   std::string ply =
       "ply\nformat binary_big_endian 1.0\ncomment x\nelement vertex 3\nproperty float x\n"

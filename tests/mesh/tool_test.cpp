@@ -96,6 +96,8 @@ TEST_F(ToolTest, StatsAndOperations) {
   Result r = run(dir, tool + " torus:8x6 --stats");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out, "vertices 48\nedges 96\nfaces 48\nboundary loops 0\neuler 0\n");
+  r = run(dir, tool + " cube --select-normal 0,0,-2 --extrude 1 --stats");
+  EXPECT_EQ(r.out, "vertices 12\nedges 20\nfaces 10\nboundary loops 0\neuler 2\n");
   r = run(dir, tool + " grid:3x2 --subdivide catmull-clark 1 --stats");
   EXPECT_EQ(r.out, "vertices 35\nedges 58\nfaces 24\nboundary loops 1\neuler 1\n");
   // Limit, crease, bevel and every output format.

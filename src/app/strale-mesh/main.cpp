@@ -32,6 +32,7 @@ Operations apply in the order given:
                                Illusion does (a cube side becomes four triangles)
   --select-faces WHAT          up down +x -x +y -y +z -z (normal within --angle of it), all,
                                none, or face indices I,J,K
+  --select-normal X,Y,Z        faces whose normal is within --angle of <X,Y,Z>
   --angle DEGREES              tolerance of direction selections (default 30)
   --select-plane NX,NY,NZ,D    faces whose centre has dot(N, c) > D
   --extrude DISTANCE           move the selection out along its mean normal, with sides
@@ -164,6 +165,10 @@ int run(int argc, char** argv) {
           &st.selection);
     } else if (op == "--select-faces") {
       st.selection = select(st, arg(op));
+    } else if (op == "--select-normal") {
+      const auto v = numbers(arg(op), op);
+      if (v.size() != 3) throw UsageError("--select-normal expects X,Y,Z");
+      st.selection = mesh::select_by_normal(st.mesh, {v[0], v[1], v[2]}, st.angle);
     } else if (op == "--angle") {
       st.angle = number(arg(op), op);
     } else if (op == "--select-plane") {
