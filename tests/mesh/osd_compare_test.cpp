@@ -51,7 +51,8 @@ void compare(const Mesh& control, SubdivisionOptions o, int levels, bool check_l
   for (Index v = 0; v < last.num_vertices(); ++v) {
     const Index w = vmap[levels][v];
     worst = std::max(worst, length(lim.positions[v] - pos[w]));
-    // Normals where the tangent plane is unambiguous: no sharp interior edge, no corner.
+    // Normals where the tangent plane is unambiguous: no sharp interior edge, no sharp
+    // vertex (at such corners OpenSubdiv takes the first face's plane, we the ring's).
     bool plain = last.vertex_sharpness(v) == 0;
     int faces = 0;
     Index h0 = last.vertex_halfedge(v), h = h0;
@@ -63,7 +64,7 @@ void compare(const Mesh& control, SubdivisionOptions o, int levels, bool check_l
       if (last.edge_sharpness(last.edge_of(p)) > 0) plain = false;
       h = last.twin(p);
     } while (h != h0);
-    if (last.is_boundary_vertex(v) && faces < 2) plain = false;
+    // (A boundary corner of one face is kept: both take that face's plane.)
     if (!last.is_boundary_vertex(v) && faces < 3) plain = false;
     if (!plain) continue;
     const Vec3 n = math::normalize(cross(t1[w], t2[w]));
