@@ -8,7 +8,7 @@ mkdir -p tests/golden/ref
 grep -v '^#' tests/golden/manifest.txt | while read -r name scene w h switches _psnr _ssim; do
   [ -n "$name" ] || continue
   echo "golden: $name"
-  povray "+I$scene" "+Otests/golden/ref/$name.png" "+W$w" "+H$h" $switches -D -V +WT2 \
+  povray "+I$scene" "+Otests/golden/ref/$name.png" "+W$w" "+H$h" ${switches//,/ } -D -V +WT2 \
     +L/usr/share/povray-3.7/include >/dev/null 2>"tests/golden/ref/$name.log" || {
       echo "povray failed on $scene:" >&2; cat "tests/golden/ref/$name.log" >&2; exit 1; }
   rm -f "tests/golden/ref/$name.log"

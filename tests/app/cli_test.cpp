@@ -46,6 +46,8 @@ struct BadScene {
   int column;           // its column; 0: any
 };
 
+void PrintTo(const BadScene& c, std::ostream* os) { *os << c.file; }
+
 class BadInput : public ::testing::TestWithParam<BadScene> {};
 
 TEST_P(BadInput, GivesLocatedDiagnosticAndNoImage) {

@@ -29,11 +29,17 @@ std::vector<GoldenCase> read_manifest() {
     if (line.empty() || line[0] == '#') continue;
     std::istringstream ls(line);
     GoldenCase c;
-    if (ls >> c.name >> c.scene >> c.width >> c.height >> c.switches >> c.min_psnr >> c.min_ssim)
+    if (ls >> c.name >> c.scene >> c.width >> c.height >> c.switches >> c.min_psnr >> c.min_ssim) {
+      for (char& ch : c.switches)
+        if (ch == ',') ch = ' ';
       cases.push_back(c);
+    }
   }
   return cases;
 }
+
+// gtest prints parameters in failure messages; the name is what a reader needs.
+void PrintTo(const GoldenCase& c, std::ostream* os) { *os << c.name; }
 
 class Golden : public ::testing::TestWithParam<GoldenCase> {};
 
