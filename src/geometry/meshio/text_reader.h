@@ -33,10 +33,9 @@ class TextCursor {
         if (!newlines) return;
         ++line_;
         ++i_;
-      } else if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v' ||
-                 (comment == ',' && c == ',')) {
+      } else if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') {
         ++i_;
-      } else if (comment && c == comment && comment != ',') {
+      } else if (comment && c == comment) {
         while (i_ < s_.size() && s_[i_] != '\n') ++i_;
       } else {
         return;

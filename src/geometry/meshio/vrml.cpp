@@ -268,8 +268,7 @@ struct Collected {
   std::size_t visits = 0;  // USE can repeat a subtree exponentially often: bounded
 };
 
-void collect(const Node& n, const Affine& m, Collected& out, const TextCursor& where,
-             const std::string& name) {
+void collect(const Node& n, const Affine& m, Collected& out, const std::string& name) {
   if (++out.visits > 2'000'000) fail(name, n.line, "too many nodes once USE is expanded");
   if (n.type == "IndexedFaceSet") {
     const Value* coord = field(n, "coord");
@@ -314,7 +313,7 @@ void collect(const Node& n, const Affine& m, Collected& out, const TextCursor& w
   }
   const Affine here = n.type == "Transform" ? m.after(transform_of(n)) : m;
   for (const auto& [fname, value] : n.fields)
-    for (const NodePtr& child : value.nodes) collect(*child, here, out, where, name);
+    for (const NodePtr& child : value.nodes) collect(*child, here, out, name);
 }
 
 std::string identifier(const std::string& s) {
@@ -330,8 +329,7 @@ Mesh read_vrml(std::string_view text, const std::string& name) {
   Parser p(text, name);
   const auto roots = p.parse_file();
   Collected out;
-  TextCursor where(text, name);
-  for (const NodePtr& r : roots) collect(*r, Affine(), out, where, name);
+  for (const NodePtr& r : roots) collect(*r, Affine(), out, name);
   if (out.faces.sizes.empty() && out.pos.empty()) fail(name, 1, "no IndexedFaceSet in the file");
   return build_mesh(std::move(out.pos), out.faces, name);
 }
