@@ -197,15 +197,18 @@ class RatioReporter : public benchmark::ConsoleReporter {
       auto o = results_.find(std::string("BM_OpenSubdiv_") + scheme);
       if (s == results_.end() || o == results_.end()) continue;
       std::printf(
-          "%-12s time Strale/OpenSubdiv = %.3f   peak memory Strale/OpenSubdiv = %.3f "
+          "%-12s Strale/OpenSubdiv: time %.3f (CPU time %.3f), peak memory %.3f "
           "(%.1f MiB vs %.1f MiB)\n",
-          scheme, s->second.first / o->second.first, s->second.second / o->second.second,
-          s->second.second, o->second.second);
+          scheme, s->second.real / o->second.real, s->second.cpu / o->second.cpu,
+          s->second.peak / o->second.peak, s->second.peak, o->second.peak);
     }
   }
 
  private:
-  std::map<std::string, std::pair<double, double>> results_;
+  struct Figures {
+    double real, cpu, peak;
+  };
+  std::map<std::string, Figures> results_;
 };
 
 }  // namespace
