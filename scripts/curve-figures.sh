@@ -13,7 +13,7 @@ fi
 out="$root/docs/figures/curves"
 mkdir -p "$out"
 
-for name in nurbs-weights circle de-casteljau midpoint chaikin fourpoint; do
+for name in nurbs-weights circle de-casteljau midpoint chaikin fourpoint trim; do
   "$tool" figure "$name" -o "$out/$name.svg"
   "$tool" figure "$name" -o "$out/$name.png"
 done

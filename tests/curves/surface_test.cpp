@@ -132,6 +132,48 @@ TEST(SurfaceMesh, TrimmingKeepsExactlyTheTrimmedArea) {
   EXPECT_NEAR(uv_area(m), 2 + 2, 1e-12);
 }
 
+TEST(TrimRegion, ExactAreaForAwkwardLoops) {
+  std::vector<double> us, vs;
+  for (int i = 0; i <= 8; ++i) us.push_back(0.25 * i);
+  for (int j = 0; j <= 6; ++j) vs.push_back(0.5 * j);
+  auto area = [&](const std::vector<sc::TrimLoop>& loops) {
+    double a = 0;
+    for (const auto& t : sc::triangulate_trimmed(loops, us, vs)) {
+      const double ta =
+          0.5 * ((t[1].x - t[0].x) * (t[2].y - t[0].y) - (t[2].x - t[0].x) * (t[1].y - t[0].y));
+      EXPECT_GT(ta, 0);  // counter-clockwise, no slivers of negative area
+      a += ta;
+      // Every triangle inside one grid cell.
+      const double cu = std::floor(((t[0].x + t[1].x + t[2].x) / 3) / 0.25) * 0.25;
+      const double cv = std::floor(((t[0].y + t[1].y + t[2].y) / 3) / 0.5) * 0.5;
+      for (const Vec2& q : t) {
+        EXPECT_GE(q.x, cu - 1e-12);
+        EXPECT_LE(q.x, cu + 0.25 + 1e-12);
+        EXPECT_GE(q.y, cv - 1e-12);
+        EXPECT_LE(q.y, cv + 0.5 + 1e-12);
+      }
+    }
+    return a;
+  };
+  // The domain boundary itself, with a hole whose vertices sit on grid lines.
+  const sc::TrimLoop domain = {{0, 0}, {2, 0}, {2, 3}, {0, 3}};
+  const sc::TrimLoop hole = {{0.5, 1.0}, {0.5, 2.0}, {1.5, 2.0}, {1.5, 1.0}};
+  EXPECT_NEAR(area({domain, hole}), 6 - 1, 1e-12);
+  // A star (concave, vertices everywhere) and a triangle with a horizontal edge on a grid line.
+  sc::TrimLoop star;
+  for (int i = 0; i < 14; ++i) {
+    const double r = i % 2 ? 0.45 : 0.95, a = i * M_PI / 7;
+    star.push_back({1 + r * std::cos(a), 1.5 + r * std::sin(a)});
+  }
+  EXPECT_NEAR(area({star}), sc::loop_area(star), 1e-12);
+  const sc::TrimLoop tri = {{0.1, 0.5}, {1.9, 0.5}, {1.0, 2.9}};
+  EXPECT_NEAR(area({tri}), sc::loop_area(tri), 1e-12);
+  // Two disjoint outer loops.
+  const sc::TrimLoop a = {{0.1, 0.1}, {0.9, 0.1}, {0.9, 0.9}},
+                     b = {{1.1, 2.1}, {1.9, 2.1}, {1.5, 2.9}};
+  EXPECT_NEAR(area({a, b}), sc::loop_area(a) + sc::loop_area(b), 1e-12);
+}
+
 TEST(SurfaceMesh, BadInput) {
   auto s = st::height_field();
   EXPECT_THROW(sc::tessellate_surface(s, {}, {0, 2, 64}), sc::CurveError);

@@ -1,5 +1,6 @@
 #include "app/strale-curve/figures.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -8,6 +9,8 @@
 #include "geometry/curves/conics.h"
 #include "geometry/curves/knots.h"
 #include "geometry/curves/subdivision.h"
+#include "geometry/curves/surface_mesh.h"
+#include "geometry/curves/trim_region.h"
 
 namespace strale::curve_tool {
 
@@ -256,6 +259,40 @@ Figure fourpoint() {
   return f;
 }
 
+Figure trim() {
+  // The trimmed parameter domain [0, 2] x [0, 3] on a 10 x 15 grid: an elliptic outer loop
+  // (counter-clockwise) with a square and a circular hole (clockwise).
+  std::vector<double> us, vs;
+  for (int i = 0; i <= 10; ++i) us.push_back(0.2 * i);
+  for (int j = 0; j <= 15; ++j) vs.push_back(0.2 * j);
+  const curves::TrimLoop outer =
+      curves::trim_loop_from_curve(curves::nurbs_ellipse({1, 1.5, 0}, 0.95, 1.4), 12);
+  curves::TrimLoop hole =
+      curves::trim_loop_from_curve(curves::nurbs_circle({1.1, 2.0, 0}, 0.35), 12);
+  std::reverse(hole.begin(), hole.end());
+  const curves::TrimLoop square = {{0.55, 0.55}, {0.55, 1.15}, {1.25, 1.15}, {1.25, 0.55}};
+  const auto tris = curves::triangulate_trimmed({outer, hole, square}, us, vs);
+  Panel p;
+  p.title = "Trimmed domain, cut along the sampling grid";
+  for (double u : us) p.lines.push_back({{{u, 0}, {u, 3}}, {225, 225, 225}, 1});
+  for (double v : vs) p.lines.push_back({{{0, v}, {2, v}}, {225, 225, 225}, 1});
+  double area = 0;
+  for (const auto& t : tris) {
+    p.lines.push_back({{t[0], t[1], t[2]}, kBlue, 0.8, false, true});
+    area += 0.5 * ((t[1].x - t[0].x) * (t[2].y - t[0].y) - (t[2].x - t[0].x) * (t[1].y - t[0].y));
+  }
+  for (const curves::TrimLoop* l : {&outer, static_cast<const curves::TrimLoop*>(&hole), &square})
+    p.lines.push_back({*l, kRed, 2, false, true});
+  p.legend = {{"trimming loops", kRed}, {std::to_string(tris.size()) + " triangles", kBlue}};
+  Figure f;
+  f.panel_size = 520;
+  f.panels.push_back(p);
+  const double exact =
+      curves::loop_area(outer) + curves::loop_area(hole) + curves::loop_area(square);
+  f.caption = "triangle area " + fmt("%.12f", area) + ", loop area " + fmt("%.12f", exact);
+  return f;
+}
+
 }  // namespace
 
 Figure curve_figure(const NurbsCurve& c, const std::string& title) {
@@ -286,7 +323,7 @@ Figure polyline_figure(const std::vector<Vec3>& control, const std::vector<Vec3>
 }
 
 std::vector<std::string> notes_figure_names() {
-  return {"nurbs-weights", "circle", "de-casteljau", "midpoint", "chaikin", "fourpoint"};
+  return {"nurbs-weights", "circle", "de-casteljau", "midpoint", "chaikin", "fourpoint", "trim"};
 }
 
 Figure notes_figure(const std::string& name) {
@@ -296,6 +333,7 @@ Figure notes_figure(const std::string& name) {
   if (name == "midpoint") return midpoint();
   if (name == "chaikin") return chaikin();
   if (name == "fourpoint") return fourpoint();
+  if (name == "trim") return trim();
   throw std::runtime_error("unknown figure '" + name + "'");
 }
 

@@ -17,7 +17,7 @@ Figure polyline_figure(const std::vector<math::Vec3>& control,
                        const std::vector<math::Vec3>& result, bool closed,
                        const std::string& title);
 
-// Names: nurbs-weights, circle, de-casteljau, midpoint, chaikin, fourpoint.
+// Names: nurbs-weights, circle, de-casteljau, midpoint, chaikin, fourpoint, trim.
 std::vector<std::string> notes_figure_names();
 // Throws std::runtime_error for an unknown name.
 Figure notes_figure(const std::string& name);

@@ -135,7 +135,7 @@ int main(int argc, char** argv) {
   std::string figure_name, figure_out;
   CLI::App* fig = app.add_subcommand("figure", "draw one of the lecture notes' figures");
   fig->add_option("name", figure_name,
-                  "nurbs-weights, circle, de-casteljau, midpoint, chaikin, fourpoint")
+                  "nurbs-weights, circle, de-casteljau, midpoint, chaikin, fourpoint, trim")
       ->required()
       ->check(CLI::IsMember(tool::notes_figure_names()));
   fig->add_option("-o,--output", figure_out, "file.svg or file.png")->required();

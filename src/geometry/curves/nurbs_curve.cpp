@@ -67,15 +67,54 @@ bool NurbsCurve::rational() const {
   return std::any_of(points.begin(), points.end(), [](const Vec4& p) { return p.w != 1.0; });
 }
 
+namespace {
+
+// The triangular scheme with the degree known at compile time, so the loops unroll.
+template <int P>
+Vec4 point_fixed(const NurbsCurve& c, int span, double u) {
+  const double* k = c.knots.data();
+  double n[P + 1], left[P + 1], right[P + 1];
+  n[0] = 1;
+  for (int j = 1; j <= P; ++j) {
+    left[j] = u - k[span + 1 - j];
+    right[j] = k[span + j] - u;
+    double saved = 0;
+    for (int r = 0; r < j; ++r) {
+      const double t = n[r] / (right[r + 1] + left[j - r]);
+      n[r] = saved + right[r + 1] * t;
+      saved = left[j - r] * t;
+    }
+    n[j] = saved;
+  }
+  const Vec4* p = c.points.data() + span - P;
+  Vec4 r = p[0] * n[0];
+  for (int j = 1; j <= P; ++j) r += p[j] * n[j];
+  return r;
+}
+
+}  // namespace
+
 Vec4 NurbsCurve::point_h(double u) const {
-  const auto [a, b] = domain();
-  u = std::clamp(u, a, b);
+  const double a = knots[degree], b = knots[points.size()];
+  u = u < a ? a : (u > b ? b : u);
   const int span = find_span(knots, degree, size(), u);
+  switch (degree) {
+    case 1: return point_fixed<1>(*this, span, u);
+    case 2: return point_fixed<2>(*this, span, u);
+    case 3: return point_fixed<3>(*this, span, u);
+    default: break;
+  }
   double n[kMaxOrder];
   basis_functions(knots, span, degree, u, n);
   Vec4 r;
   for (int j = 0; j <= degree; ++j) r += points[span - degree + j] * n[j];
   return r;
+}
+
+Vec3 NurbsCurve::point(double u) const {
+  const Vec4 h = point_h(u);
+  const double iw = 1.0 / h.w;
+  return {h.x * iw, h.y * iw, h.z * iw};
 }
 
 void NurbsCurve::derivatives(double u, int n, Vec3* out) const {

@@ -36,7 +36,7 @@ struct NurbsCurve {
   double weight(int i) const { return points[i].w; }
 
   Vec4 point_h(double u) const;  // homogeneous point at u (u clamped into the domain)
-  Vec3 point(double u) const { return point_h(u).project(); }
+  Vec3 point(double u) const;
   // out[0..n]: the point and its first n derivatives (rational quotient rule).
   void derivatives(double u, int n, Vec3* out) const;
   Vec3 tangent(double u) const;  // first derivative
