@@ -186,7 +186,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
     for (const Run& r : runs) {
       if (r.run_type != Run::RT_Iteration) continue;
       auto it = r.counters.find("peak_MiB");
-      results_[r.run_name.function_name] = {r.GetAdjustedRealTime(),
+      results_[r.run_name.function_name] = {r.GetAdjustedRealTime(), r.GetAdjustedCPUTime(),
                                             it == r.counters.end() ? 0.0 : double(it->second)};
     }
   }
