@@ -129,6 +129,11 @@ struct Object {
   bool hollow = false;
   bool double_illuminate = false;
   bool no_radiosity = false;
+  // clipped_by { }: only the part of this surface inside all of these is kept. bounded_by { }:
+  // a bounding hint (never changes the picture). Both are in this object's space, so the
+  // object's transform applies to them too.
+  std::vector<ObjectPtr> clipped_by;
+  std::vector<ObjectPtr> bounded_by;
   SourceLocation where;
 };
 

@@ -7,9 +7,10 @@ namespace strale::sdl {
 
 double Interpreter::parse_paren_condition() {
   expect(Sym::LParen, "before the condition");
+  Token at = peek();
   Value v = parse_full_expression();
   if (v.type != ValueType::Float)
-    fail_here(std::string("the condition must be a float, not a ") + value_type_name(v.type));
+    fail(at, std::string("the condition must be a float, not a ") + value_type_name(v.type));
   if (!accept_raw(Sym::RParen)) {
     Token t = next();
     fail(t, "expected ')' after the condition, found " + describe(t));
@@ -39,7 +40,7 @@ void Interpreter::directive(const Token& hash) {
     }
     case Kw::k_include: {
       std::string name = parse_string();
-      open_include(k, name);
+      open_include(hash, name);
       return;
     }
     case Kw::k_if: {

@@ -426,6 +426,12 @@ Value Interpreter::parse_rvalue() {
     Value* v = lookup(t.index);
     if (v && !v->is_numeric() && v->type != ValueType::String && v->type != ValueType::Macro) {
       next();
+      // Looked at raw: a directive right after the identifier must not run before the #declare.
+      const Token& after = peek_raw();
+      if (after.is(Sym::Plus) || after.is(Sym::Minus) || after.is(Sym::Star) ||
+          after.is(Sym::Slash) || after.is(Sym::Dot))
+        fail(t, "'" + ident_name(t) + "' is a " + value_type_name(v->type) +
+                    " identifier and cannot be used in arithmetic");
       return *v;
     }
   }

@@ -52,7 +52,10 @@ class Interpreter {
     unget();
     return t;
   }
-  bool accept_raw(Sym s);  // consume s only if it is literally next, running no directive
+  bool accept_raw(Sym s);
+  const Token& peek_raw() const {  // the next token as written, running nothing
+    return ungot_ ? last_ : files_[pos_.file].lexed.tokens[pos_.index];
+  }  // consume s only if it is literally next, running no directive
   bool accept(Sym s);
   bool accept(Kw k);
   void expect(Sym s, const char* what);
@@ -107,6 +110,7 @@ class Interpreter {
   std::shared_ptr<const scene::Interior> parse_interior(const Token& open);
   void skip_block(const Token& open, const std::string& what);  // records an unsupported feature
   void parse_object_mods(scene::Object& o, const Token& kw);
+  void parse_clip_or_bound(scene::Object& o, const Token& kw, bool clip);
   Value parse_light(const Token& open);  // light.cpp
   Value parse_light_mods(const Token& open, scene::Light light);
   std::shared_ptr<const CameraState> parse_camera(const Token& open);  // camera.cpp

@@ -117,19 +117,17 @@ void Interpreter::parse_object_mods(scene::Object& o, const Token& kw) {
       case Kw::k_material:
       case Kw::k_interior_texture:
       case Kw::k_photons:
-      case Kw::k_radiosity:
-      case Kw::k_clipped_by: {
+      case Kw::k_radiosity: {
         expect_lbrace(std::string(keyword_name(t.kw())).c_str());
-        bool harmless = t.is(Kw::k_photons) || t.is(Kw::k_radiosity);
-        skip_block(t, harmless ? "" : "object " + std::string(keyword_name(t.kw())));
-        if (harmless) note_unsupported(t, "object " + std::string(keyword_name(t.kw())));
-        if (t.is(Kw::k_clipped_by)) unsplit_.insert(&o);
+        skip_block(t, "object " + std::string(keyword_name(t.kw())));
         break;
       }
+      case Kw::k_clipped_by:
       case Kw::k_bounded_by: {
-        // Only a bounding hint for rendering; POV-Ray's statistics then count the object whole.
-        expect_lbrace("bounded_by");
-        skip_block(t, "");
+        // POV-Ray's statistics then count the object whole (a union is not split).
+        bool clip = t.is(Kw::k_clipped_by);
+        parse_clip_or_bound(o, t, clip);
+        if (clip) note_unsupported(t, "clipped_by (parsed, not drawn yet)");
         unsplit_.insert(&o);
         break;
       }
@@ -176,6 +174,31 @@ void Interpreter::parse_object_mods(scene::Object& o, const Token& kw) {
           fail(t, "objects of a CSG must come before its modifiers");
         fail(t, "expected an object modifier, found " + describe(t));
     }
+  }
+}
+
+// clipped_by { objects } / bounded_by { objects }, or the other list by name: bounded_by {
+// clipped_by } and clipped_by { bounded_by }. Stored in the object's space.
+void Interpreter::parse_clip_or_bound(scene::Object& o, const Token& kw, bool clip) {
+  expect_lbrace(clip ? "clipped_by" : "bounded_by");
+  auto& list = clip ? o.clipped_by : o.bounded_by;
+  Token t = next();
+  if (t.is(clip ? Kw::k_bounded_by : Kw::k_clipped_by)) {
+    list = clip ? o.bounded_by : o.clipped_by;
+    expect_rbrace(kw);
+    return;
+  }
+  scene::Transform to_object = o.transform.inverse();
+  for (;; t = next()) {
+    if (t.is(Sym::RBrace)) return;
+    if (t.kind == Tok::End) fail(kw, "unclosed '{' (end of file reached before its '}')");
+    if (!is_object_start(t) || t.is(Kw::k_light_source))
+      fail(t, "expected an object in " + std::string(clip ? "clipped_by" : "bounded_by") +
+                  " { }, found " + describe(t));
+    Value v = parse_object(t);
+    auto c = std::make_shared<scene::Object>(*v.get<scene::Object>());
+    c->transform = c->transform.then(to_object);
+    list.push_back(c);
   }
 }
 

@@ -122,8 +122,31 @@ Bounds shape_bounds(const scene::Object& o) {
   return b;
 }
 
+// The shape's bounds narrowed by bounded_by (which replaces them) and clipped_by (which cuts
+// them down), all in object space.
+Bounds object_bounds(const scene::Object& o) {
+  Bounds b = shape_bounds(o);
+  auto narrow = [&](const std::vector<scene::ObjectPtr>& list, bool replace) {
+    bool first = true;
+    for (const auto& c : list) {
+      Bounds cb = bounds_of(*c);
+      if (cb.infinite) continue;
+      if ((replace && first) || b.infinite) {
+        b = cb;
+      } else {
+        b.lo = math::max(b.lo, cb.lo);
+        b.hi = math::min(b.hi, cb.hi);
+      }
+      first = false;
+    }
+  };
+  narrow(o.bounded_by, true);
+  narrow(o.clipped_by, false);
+  return b;
+}
+
 Bounds bounds_of(const scene::Object& o) {
-  return transformed(shape_bounds(o), o.transform);
+  return transformed(object_bounds(o), o.transform);
 }
 
 void count(const scene::Object& o, const scene::Transform& outer,
@@ -135,7 +158,7 @@ void count(const scene::Object& o, const scene::Transform& outer,
       return;
     }
   }
-  Bounds b = transformed(shape_bounds(o), t);
+  Bounds b = transformed(object_bounds(o), t);
   bool inf = b.infinite;
   if (!inf && !b.empty()) {
     Vec3 d = b.hi - b.lo;

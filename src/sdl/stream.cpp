@@ -109,13 +109,24 @@ scene::SourceLocation Interpreter::where(const Token& t) const {
   return w;
 }
 
+// The include and macro calls that led to the current place, innermost first; a long chain
+// (deep recursion) shows its two ends.
 std::string Interpreter::chain_text() const {
-  std::string out;
+  std::vector<std::string> lines;
   for (auto it = frames_.rbegin(); it != frames_.rend(); ++it) {
     if (it->kind == FrameKind::Macro)
-      out += "\n  in macro '" + interner_.name(it->name) + "' called at " + where(it->at).str();
+      lines.push_back("\n  in macro '" + interner_.name(it->name) + "' called at " +
+                      where(it->at).str());
     else if (it->kind == FrameKind::Include)
-      out += "\n  in file included from " + where(it->at).str();
+      lines.push_back("\n  in file included from " + where(it->at).str());
+  }
+  std::string out;
+  const size_t keep = 8;
+  for (size_t i = 0; i < lines.size(); ++i) {
+    if (lines.size() > 2 * keep && i == keep)
+      out += "\n  ... " + std::to_string(lines.size() - 2 * keep) + " more calls ...";
+    if (lines.size() > 2 * keep && i >= keep && i < lines.size() - keep) continue;
+    out += lines[i];
   }
   return out;
 }
