@@ -68,12 +68,10 @@ bool Tracer::nearest(const Ray& ray, double tmin, double tmax, Hit& hit, ThreadS
 Rgb Tracer::light_colour_at(const LightInfo& l, const Vec3& p, Vec3& to_light, double& dist) const {
   Rgb c = l.color;
   if (l.kind == scene::LightKind::Parallel) {
+    // POV-Ray's parallel light: every point is lit from the same direction; shadows are looked
+    // for only between the point and the plane through location (none for points beyond it).
     to_light = l.direction;
-    dist = math::BBox::kInf;
-    Vec3 d = l.location - p;
-    // POV-Ray's parallel light: no light from behind the plane through location.
-    if (dot(d, to_light) < 0) return {};
-    dist = dot(d, to_light);
+    dist = std::max(0.0, dot(l.location - p, to_light));
     return c;
   }
   Vec3 d = l.location - p;
@@ -162,12 +160,13 @@ Rgb Tracer::light_through(const Vec3& p, const Vec3& dir, double dist, size_t li
   return f;
 }
 
-TraceResult Tracer::trace(const Ray& ray, int level, double weight, ThreadStats& st) {
+TraceResult Tracer::trace(const Ray& ray, int level, double weight, ThreadStats& st, RayKind kind) {
   ++st.rays;
   st.max_level = std::max(st.max_level, level);
   Hit hit;
   TraceResult r;
-  if (!nearest(ray, 0, math::BBox::kInf, hit, st, level == 1 ? 1 : 0)) {
+  int skip = kind == RayKind::Camera ? 1 : kind == RayKind::Reflected ? 2 : 0;
+  if (!nearest(ray, 0, math::BBox::kInf, hit, st, skip)) {
     r.color = scene_.background;
     r.alpha = 1 - scene_.background_transmit;
     return r;
@@ -226,7 +225,7 @@ Rgb Tracer::shade(const Ray& ray, const Hit& hit, int level, double weight, Thre
       if (w >= bailout) {
         ++st.reflected;
         Vec3 e = n * spawn_epsilon(p);
-        TraceResult rr = trace(Ray{p + e, refl_dir}, level + 1, w, st);
+        TraceResult rr = trace(Ray{p + e, refl_dir}, level + 1, w, st, RayKind::Reflected);
         col += refl * rr.color;
       }
     }
@@ -247,7 +246,8 @@ Rgb Tracer::shade(const Ray& ray, const Hit& hit, int level, double weight, Thre
         ++st.refracted;
         Vec3 e = n * spawn_epsilon(p);
         bool through = dot(dir, n) < 0;
-        TraceResult tr = trace(Ray{through ? p - e : p + e, dir}, level + 1, w, st);
+        TraceResult tr =
+            trace(Ray{through ? p - e : p + e, dir}, level + 1, w, st, RayKind::Transmitted);
         col += tf * tr.color;
         alpha = 1 - transmit_all * (1 - tr.alpha);
       }

@@ -28,8 +28,11 @@ class Tracer {
  public:
   explicit Tracer(const RenderScene& scene);
 
+  enum class RayKind { Camera, Reflected, Transmitted };
   // Colour seen along a ray; level 1 is a primary ray, weight its contribution to the pixel.
-  TraceResult trace(const math::Ray& ray, int level, double weight, ThreadStats& st);
+  // Camera rays skip no_image shapes, reflected rays no_reflection shapes.
+  TraceResult trace(const math::Ray& ray, int level, double weight, ThreadStats& st,
+                    RayKind kind = RayKind::Camera);
 
   // Nearest hit, or false. `primary` skips no_image shapes, `reflected` no_reflection ones.
   bool nearest(const math::Ray& ray, double tmin, double tmax, shapes::Hit& hit, ThreadStats& st,

@@ -15,3 +15,12 @@ if(TARGET strale_sdl)
   target_link_libraries(render_probe PRIVATE strale_sdl)
   target_compile_definitions(render_probe PRIVATE STRALE_HAVE_SDL)
 endif()
+
+# Differential tests against Debian's povray, through the scene language.
+if(TARGET strale_sdl)
+  add_executable(render_povray_test povray_diff_test.cpp)
+  target_link_libraries(render_povray_test PRIVATE strale_render strale_sdl strale_image
+                        GTest::gtest_main)
+  target_compile_definitions(render_povray_test PRIVATE STRALE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  gtest_discover_tests(render_povray_test PROPERTIES TIMEOUT 120)
+endif()
