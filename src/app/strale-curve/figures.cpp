@@ -289,7 +289,8 @@ Figure trim() {
   f.panels.push_back(p);
   const double exact =
       curves::loop_area(outer) + curves::loop_area(hole) + curves::loop_area(square);
-  f.caption = "triangle area " + fmt("%.12f", area) + ", loop area " + fmt("%.12f", exact);
+  f.caption = "area of the triangles " + fmt("%.12f", area) + "\narea inside the loops " +
+              fmt("%.12f", exact);
   return f;
 }
 

@@ -22,53 +22,82 @@ struct Edge {
   int dir;    // +1 if the loop runs towards +u here
 };
 
-struct Crossing {
-  double y0, y1;  // heights at the slab's left and right side
-  int dir;
-};
-
 double height(const Edge& e, double x) {
   const double t = (x - e.a.x) / (e.b.x - e.a.x);
   return e.a.y + (e.b.y - e.a.y) * t;
 }
 
-// Clips a convex polygon to y >= lo (keep_above) or y <= hi.
-void clip_y(std::vector<Vec2>& poly, double level, bool keep_above) {
-  std::vector<Vec2> out;
-  const size_t n = poly.size();
-  for (size_t i = 0; i < n; ++i) {
-    const Vec2& p = poly[i];
-    const Vec2& q = poly[(i + 1) % n];
-    const bool pin = keep_above ? p.y >= level : p.y <= level;
-    const bool qin = keep_above ? q.y >= level : q.y <= level;
-    if (pin) out.push_back(p);
-    if (pin != qin) {
-      const double t = (level - p.y) / (q.y - p.y);
-      out.push_back({p.x + (q.x - p.x) * t, level});
-    }
-  }
-  poly = std::move(out);
-}
+// A line across a slab, given by its heights at the slab's two sides.
+struct Level {
+  double y0, y1;
+};
 
-void emit_fan(const std::vector<Vec2>& poly, std::vector<UvTriangle>& out) {
-  for (size_t i = 1; i + 1 < poly.size(); ++i) {
-    const Vec2 &a = poly[0], &b = poly[i], &c = poly[i + 1];
+void emit_quad(double x0, double x1, const Level& lo, const Level& hi,
+               std::vector<UvTriangle>& out) {
+  const Vec2 p[4] = {{x0, lo.y0}, {x1, lo.y1}, {x1, hi.y1}, {x0, hi.y0}};
+  for (int i = 1; i + 1 < 4; ++i) {
+    const Vec2 &a = p[0], &b = p[i], &c = p[i + 1];
     const double area = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
     if (area > 1e-300) out.push_back({a, b, c});
   }
 }
 
-// The trapezoid between two crossings of slab [x0, x1], cut into the grid rows.
-void emit_trapezoid(double x0, double x1, const Crossing& lo, const Crossing& hi,
-                    std::span<const double> vs, std::vector<UvTriangle>& out) {
-  const double ymin = std::min(lo.y0, lo.y1), ymax = std::max(hi.y0, hi.y1);
-  auto row = std::upper_bound(vs.begin(), vs.end(), ymin);
-  size_t r = row == vs.begin() ? 0 : static_cast<size_t>(row - vs.begin()) - 1;
-  for (; r + 1 < vs.size() && vs[r] < ymax; ++r) {
-    std::vector<Vec2> poly = {{x0, lo.y0}, {x1, lo.y1}, {x1, hi.y1}, {x0, hi.y0}};
-    clip_y(poly, vs[r], true);
-    if (poly.size() >= 3) clip_y(poly, vs[r + 1], false);
-    if (poly.size() >= 3) emit_fan(poly, out);
+// One grid cell [x0, x1] x [y0, y1], with the loop edges that overlap its column.
+void triangulate_cell(double cx0, double cx1, double y0, double y1,
+                      const std::vector<const Edge*>& column,
+                      const std::vector<const Edge*>& verticals, std::vector<double>& xs,
+                      std::vector<Level>& cross, std::vector<int>& dirs,
+                      std::vector<UvTriangle>& out) {
+  // Slab sides: the cell's sides, loop vertices inside the cell, and where edges cross the
+  // cell's bottom and top. Within a slab every edge piece inside the cell is straight and
+  // spans the slab, so the pieces are ordered by height.
+  xs.assign({cx0, cx1});
+  for (const Edge* e : column) {
+    for (const Vec2& v : {e->a, e->b})
+      if (v.x > cx0 && v.x < cx1 && v.y >= y0 && v.y <= y1) xs.push_back(v.x);
+    for (double level : {y0, y1})
+      if ((e->a.y - level) * (e->b.y - level) < 0) {
+        const double x = e->a.x + (e->b.x - e->a.x) * (level - e->a.y) / (e->b.y - e->a.y);
+        if (x > cx0 && x < cx1) xs.push_back(x);
+      }
+  }
+  // Vertical edges split the cell where they pass through it.
+  for (const Edge* e : verticals)
+    if (std::max(e->a.y, e->b.y) > y0 && std::min(e->a.y, e->b.y) < y1) xs.push_back(e->a.x);
+  std::sort(xs.begin(), xs.end());
+  xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+  for (size_t s = 0; s + 1 < xs.size(); ++s) {
+    const double x0 = xs[s], x1 = xs[s + 1], xm = 0.5 * (x0 + x1);
+    if (!(x1 > x0)) continue;
+    // The winding number just above the cell's bottom, from the edges at or below it, and the
+    // edge pieces inside. Half-open spans [a.x, b.x) count every vertex once.
+    int winding = 0;
+    cross.clear();
+    dirs.clear();
+    for (const Edge* e : column) {
+      if (!(e->a.x <= xm && xm < e->b.x)) continue;
+      const double ym = height(*e, xm);
+      if (ym <= y0) {
+        winding += e->dir;
+      } else if (ym < y1) {
+        cross.push_back({std::clamp(height(*e, x0), y0, y1), std::clamp(height(*e, x1), y0, y1)});
+        dirs.push_back(e->dir);
+      }
+    }
+    // Order the pieces by height (index sort keeps each piece with its direction).
+    std::vector<size_t> order(cross.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+      return cross[a].y0 + cross[a].y1 < cross[b].y0 + cross[b].y1;
+    });
+    Level start{y0, y0};
+    for (size_t k : order) {
+      const int before = winding;
+      winding += dirs[k];
+      if (before <= 0 && winding > 0) start = cross[k];
+      if (before > 0 && winding <= 0) emit_quad(x0, x1, start, cross[k], out);
+    }
+    if (winding > 0) emit_quad(x0, x1, start, {y1, y1}, out);
   }
 }
 
@@ -92,41 +121,38 @@ std::vector<UvTriangle> triangulate_trimmed(const std::vector<TrimLoop>& loops_i
   // Only holes (or nothing): the domain boundary is the outer loop.
   if (loops.empty() || total < 0) loops.push_back({{u0, v0}, {u1, v0}, {u1, v1}, {u0, v1}});
 
-  std::vector<Edge> edges;
-  std::vector<double> xs(us.begin(), us.end());
+  std::vector<Edge> edges, vertical;
   for (const TrimLoop& l : loops)
     for (size_t i = 0; i < l.size(); ++i) {
       const Vec2& p = l[i];
       const Vec2& q = l[(i + 1) % l.size()];
-      xs.push_back(p.x);
-      if (p.x == q.x) continue;  // vertical edges bound no slab
+      if (p.x == q.x) {
+        // Vertical edges cross no slab; they only make slab sides.
+        if (p.y != q.y) vertical.push_back({p, q, 0});
+        continue;
+      }
       edges.push_back(p.x < q.x ? Edge{p, q, +1} : Edge{q, p, -1});
     }
-  std::sort(xs.begin(), xs.end());
-  xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
   std::sort(edges.begin(), edges.end(), [](const Edge& a, const Edge& b) { return a.a.x < b.a.x; });
 
-  std::vector<Crossing> cross;
-  for (size_t s = 0; s + 1 < xs.size(); ++s) {
-    const double x0 = xs[s], x1 = xs[s + 1];
-    if (!(x1 > x0)) continue;
-    cross.clear();
+  std::vector<const Edge*> column, verticals;
+  std::vector<double> xs;
+  std::vector<Level> cross;
+  std::vector<int> dirs;
+  for (size_t c = 0; c + 1 < us.size(); ++c) {
+    const double cx0 = us[c], cx1 = us[c + 1];
+    if (!(cx1 > cx0)) continue;
+    column.clear();
     for (const Edge& e : edges) {
-      if (e.a.x > x0) break;  // sorted by left end: the rest start further right
-      if (e.b.x < x1) continue;
-      cross.push_back({height(e, x0), height(e, x1), e.dir});
+      if (e.a.x >= cx1) break;  // sorted by left end
+      if (e.b.x > cx0) column.push_back(&e);
     }
-    std::sort(cross.begin(), cross.end(),
-              [](const Crossing& a, const Crossing& b) { return a.y0 + a.y1 < b.y0 + b.y1; });
-    // Walk upwards: the winding number is the sum of directions of the edges below.
-    int winding = 0;
-    size_t start = 0;
-    for (size_t i = 0; i < cross.size(); ++i) {
-      const int before = winding;
-      winding += cross[i].dir;
-      if (before <= 0 && winding > 0) start = i;
-      if (before > 0 && winding <= 0) emit_trapezoid(x0, x1, cross[start], cross[i], vs, out);
-    }
+    verticals.clear();
+    for (const Edge& e : vertical)
+      if (e.a.x > cx0 && e.a.x < cx1) verticals.push_back(&e);
+    for (size_t r = 0; r + 1 < vs.size(); ++r)
+      if (vs[r + 1] > vs[r])
+        triangulate_cell(cx0, cx1, vs[r], vs[r + 1], column, verticals, xs, cross, dirs, out);
   }
   return out;
 }

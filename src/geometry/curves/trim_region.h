@@ -22,8 +22,9 @@ double loop_area(const TrimLoop& loop);
 // Triangles (counter-clockwise in uv) covering exactly the trimmed region, clipped to the grid
 // spanned by the sorted lines `us` and `vs` (whose ends are the domain). No loops means the
 // whole domain; loops that are all clockwise cut holes into the whole domain.
-// Works by vertical slabs between every grid line and loop vertex: inside a slab the loop
-// edges are straight and ordered, so the region is a stack of trapezoids.
+// Works cell by cell: vertical slabs at the loop vertices inside the cell and where loop edges
+// cross its bottom and top; inside a slab the edge pieces are straight and ordered, so the
+// region is a stack of trapezoids. Cells the loops do not touch become two triangles.
 std::vector<UvTriangle> triangulate_trimmed(const std::vector<TrimLoop>& loops,
                                             std::span<const double> us, std::span<const double> vs);
 
