@@ -69,10 +69,16 @@ void compare(const Mesh& control, SubdivisionOptions o, int levels, bool check_l
     if (!plain) continue;
     const Vec3 n = math::normalize(cross(t1[w], t2[w]));
     worst_n = std::max(worst_n, length(lim.normals[v] - n));
+    // On a boundary the first tangent is defined the same way (along the leading boundary
+    // edge): it must point as OpenSubdiv's, whose scale differs. Inside, the first edge is
+    // each library's own choice.
+    if (last.is_boundary_vertex(v))
+      worst_n = std::max(worst_n, length(lim.tangents[v] - math::normalize(t1[w])));
+    EXPECT_LT(std::fabs(dot(lim.tangents[v], lim.normals[v])), 1e-12);
     ++compared_normals;
   }
   EXPECT_LE(worst, tol) << "limit positions";
-  EXPECT_LE(worst_n, 1e-9) << "limit normals (" << compared_normals << " compared)";
+  EXPECT_LE(worst_n, 1e-9) << "limit normals and tangents (" << compared_normals << " compared)";
   EXPECT_GT(compared_normals, 0);
 }
 

@@ -93,12 +93,14 @@ Vec3 cross_tangent_loop(const Vec3& v, const Ring& r, int a, int k) {
   return -t;
 }
 
+// Writes the limit position, the (unnormalised) normal and a first tangent: toward the
+// vertex's first edge inside, along a crease toward its first sharp edge.
 void limit_vertex(const Mesh& m, Index v, const SubdivisionOptions& o, Ring& r, Vec3& pos,
-                  Vec3& nrm) {
+                  Vec3& nrm, Vec3& tan) {
   const Vec3& pv = m.position(v);
   if (m.vertex_halfedge(v) == kNone) {
     pos = pv;
-    nrm = Vec3();
+    nrm = tan = Vec3();
     return;
   }
   gather(m, v, o.boundary, r);
@@ -117,6 +119,7 @@ void limit_vertex(const Mesh& m, Index v, const SubdivisionOptions& o, Ring& r, 
   if (rule == Rule::Corner) {
     pos = pv;
     nrm = ring_area_normal(pv, r);
+    tan = r.edge_end[0] - pv;
     return;
   }
   if (rule == Rule::Crease) {
@@ -128,6 +131,7 @@ void limit_vertex(const Mesh& m, Index v, const SubdivisionOptions& o, Ring& r, 
     const Vec3 across =
         cc ? cross_tangent_cc(pv, r, first, k) : cross_tangent_loop(pv, r, first, k);
     nrm = cross(along, across);
+    tan = along;
     return;
   }
   const int n = r.faces;
@@ -162,6 +166,7 @@ void limit_vertex(const Mesh& m, Index v, const SubdivisionOptions& o, Ring& r, 
     }
   }
   nrm = cross(t1, t2);
+  tan = t1;
 }
 
 }  // namespace
@@ -174,6 +179,7 @@ LimitSurface limit_surface(const Mesh& mesh, const SubdivisionOptions& options) 
     LimitSurface s = limit_surface(child, options);
     s.positions.resize(mesh.num_vertices());
     s.normals.resize(mesh.num_vertices());
+    s.tangents.resize(mesh.num_vertices());
     return s;
   }
   if (options.scheme == Scheme::Loop && !mesh.all_triangles() && mesh.num_faces() > 0)
@@ -182,10 +188,14 @@ LimitSurface limit_surface(const Mesh& mesh, const SubdivisionOptions& options) 
   const Index nv = Index(mesh.num_vertices());
   s.positions.resize(nv);
   s.normals.resize(nv);
+  s.tangents.resize(nv);
   Ring ring;
   for (Index v = 0; v < nv; ++v) {
-    limit_vertex(mesh, v, options, ring, s.positions[v], s.normals[v]);
-    s.normals[v] = math::normalize(s.normals[v]);
+    limit_vertex(mesh, v, options, ring, s.positions[v], s.normals[v], s.tangents[v]);
+    const Vec3 n = math::normalize(s.normals[v]);
+    s.normals[v] = n;
+    // Unit and exactly in the tangent plane (a corner's edge need not be).
+    s.tangents[v] = math::normalize(s.tangents[v] - n * dot(s.tangents[v], n));
   }
   return s;
 }

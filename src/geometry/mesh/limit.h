@@ -11,10 +11,14 @@ namespace strale::mesh {
 struct LimitSurface {
   std::vector<Vec3> positions;  // where each vertex converges to under infinite subdivision
   std::vector<Vec3> normals;    // unit limit normals (outward for counter-clockwise faces)
+  // Unit limit tangents, perpendicular to the normals: toward the vertex's first edge (its
+  // boundary edge on a boundary), along the crease on a crease. cross(normal, tangent) is
+  // the second tangent of the frame.
+  std::vector<Vec3> tangents;
 };
 
-// Limit position and normal of every vertex. The rule of each vertex is that of its current
-// sharpness (boundaries are infinitely sharp); a crease's normal is that of the side
+// Limit position, normal and tangent of every vertex. The rule of each vertex is that of its
+// current sharpness (boundaries are infinitely sharp); a crease's normal is that of the side
 // counter-clockwise from its first sharp edge. For Catmull-Clark on a mesh that is not all
 // quads, or Loop at a vertex whose formula needs it, the masks are applied after one step,
 // whose vertex points keep the parent's indices.
