@@ -123,7 +123,7 @@ struct SurfaceInput {
 
 inline Output glu_surface(const SurfaceInput& in, const Settings& s) {
   Output out;
-  Glu glu(s, in.rational, out);
+  Glu glu(s, false, out);  // surface vertices are affine even for rational surfaces
   gluBeginSurface(glu.get());
   gluNurbsSurface(glu.get(), static_cast<GLint>(in.s_knots.size()),
                   const_cast<float*>(in.s_knots.data()), static_cast<GLint>(in.t_knots.size()),

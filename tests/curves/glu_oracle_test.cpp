@@ -313,6 +313,59 @@ TEST(GluOracle, TrimmedSurfaceBothOnSurfaceAndCoverTheTrimmedArea) {
   }
 }
 
+// The rational sphere through both tessellators: every vertex on the unit sphere, and ours
+// with unit radial normals (at the poles too).
+TEST(GluOracle, RationalSphereOnTheSphere) {
+  const sc::NurbsSurface s = st::unit_sphere();
+  st::SurfaceInput in;
+  in.s_knots.assign(s.knots_u.begin(), s.knots_u.end());
+  in.t_knots.assign(s.knots_v.begin(), s.knots_v.end());
+  for (const auto& p : s.points)
+    in.ctl.insert(in.ctl.end(), {float(p.x), float(p.y), float(p.z), float(p.w)});
+  in.s_order = in.t_order = 3;
+  in.t_stride = 4;
+  in.s_stride = 4 * s.count_v;
+  in.rational = true;
+  st::Settings set;
+  set.method = GLU_DOMAIN_DISTANCE;
+  set.u_step = set.v_step = 6;
+  const st::Output glu = st::glu_surface(in, set), ours = st::strale_surface(in, set);
+  size_t ng = 0, no = 0;
+  for (const auto& strip : glu) ng += strip.vertices.size();
+  for (const auto& strip : ours) no += strip.vertices.size();
+  EXPECT_EQ(ng, no);
+  for (const st::Output* o : {&glu, &ours})
+    for (const auto& strip : *o)
+      for (size_t i = 0; i < strip.vertices.size(); ++i) {
+        ASSERT_EQ(strip.vertices[i].size(), 3u);  // affine, as GLU specifies for surfaces
+        const Vec3 p = cartesian(strip.vertices[i]);
+        EXPECT_NEAR(strale::math::length(p), 1, 1e-6) << (o == &ours ? "Strale" : "GLU");
+        if (o == &ours) {
+          const Vec3 n{strip.normals[i][0], strip.normals[i][1], strip.normals[i][2]};
+          EXPECT_NEAR(strale::math::length(n), 1, 1e-6);
+          EXPECT_GT(std::fabs(strale::math::dot(n, p)), 0.95);  // poles borrow a neighbour
+        }
+      }
+}
+
+// GLU specifies affine vertices; Mesa's curves hand rational vertices homogeneous. Strale
+// gives affine vertices unless asked for Mesa's way.
+TEST(GluOracle, AffineVerticesUnlessMesaQuirks) {
+  const st::CurveInput in = circle_input();
+  st::Settings s;
+  s.u_step = 5;
+  const st::Output mesa = st::strale_curve(in, s, true), plain = st::strale_curve(in, s, false);
+  ASSERT_EQ(mesa.size(), plain.size());
+  for (size_t k = 0; k < plain.size(); ++k)
+    for (size_t i = 0; i < plain[k].vertices.size(); ++i) {
+      ASSERT_EQ(plain[k].vertices[i].size(), 3u);
+      ASSERT_EQ(mesa[k].vertices[i].size(), 4u);
+      EXPECT_LT(
+          strale::math::length(cartesian(plain[k].vertices[i]) - cartesian(mesa[k].vertices[i])),
+          1e-6);
+    }
+}
+
 TEST(GluOracle, StraleRejectsWhatGluReportsAsErrors) {
   sc::NurbsRenderer r;
   const float knots[] = {0, 0, 0, 1, 0.5f, 1, 1};

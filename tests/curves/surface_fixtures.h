@@ -43,4 +43,21 @@ inline NurbsSurface quarter_cylinder() {
   return NurbsSurface::make(2, 1, {0, 0, 0, 1, 1, 1}, {0, 0, 1, 1}, 3, 2, pts, weights);
 }
 
+// The unit sphere, rational in both directions: the notes' circle (u, around z) times a
+// rational semicircle from the south to the north pole (v). Rows at the poles collapse.
+inline NurbsSurface unit_sphere() {
+  const double w = std::sqrt(0.5);
+  const double cx[9] = {1, 1, 0, -1, -1, -1, 0, 1, 1}, cy[9] = {0, 1, 1, 1, 0, -1, -1, -1, 0};
+  const double r[5] = {0, 1, 1, 1, 0}, z[5] = {-1, -1, 0, 1, 1};
+  std::vector<math::Vec3> pts;
+  std::vector<double> weights;
+  for (int i = 0; i < 9; ++i)
+    for (int j = 0; j < 5; ++j) {
+      pts.push_back({cx[i] * r[j], cy[i] * r[j], z[j]});
+      weights.push_back((i % 2 ? w : 1.0) * (j % 2 ? w : 1.0));
+    }
+  return NurbsSurface::make(2, 2, {0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4}, {0, 0, 0, 1, 1, 2, 2, 2}, 9,
+                            5, pts, weights);
+}
+
 }  // namespace strale::curves::testing

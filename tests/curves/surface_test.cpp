@@ -43,6 +43,28 @@ TEST(Surface, PartialsAndNormalsEqualFiniteDifferences) {
   }
 }
 
+TEST(Surface, SphereIsExactWithRadialNormalsEvenAtThePoles) {
+  const auto s = st::unit_sphere();
+  for (int i = 0; i <= 40; ++i)
+    for (int j = 0; j <= 20; ++j) {
+      const auto p = s.evaluate(4.0 * i / 40, 2.0 * j / 20);
+      EXPECT_NEAR(strale::math::length(p.position), 1, 1e-14);
+      EXPECT_NEAR(strale::math::length(p.normal), 1, 1e-12);
+      // du x dv points inwards for this orientation (u counter-clockwise, v upwards);
+      // either way the normal is radial.
+      EXPECT_GT(std::fabs(strale::math::dot(p.normal, p.position)), 1 - 1e-6) << i << " " << j;
+    }
+  sc::MeshOptions o;
+  o.tolerance = 1e-3;
+  const auto mesh = sc::tessellate_surface(s, {}, o);
+  double worst = 0;
+  for (size_t k = 0; k < mesh.positions.size(); ++k) {
+    EXPECT_NEAR(strale::math::length(mesh.positions[k]), 1, 1e-14);
+    worst = std::max(worst, 1 - std::fabs(strale::math::dot(mesh.normals[k], mesh.positions[k])));
+  }
+  EXPECT_LT(worst, 1e-6);
+}
+
 TEST(Surface, BezierPatchesReproduceTheSurface) {
   const auto s = st::height_field();
   const auto bp = sc::to_bezier_patches(s);

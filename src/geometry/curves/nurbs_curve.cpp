@@ -99,10 +99,14 @@ Vec4 NurbsCurve::point_h(double u) const {
   u = u < a ? a : (u > b ? b : u);
   const int span = find_span(knots, degree, size(), u);
   switch (degree) {
-    case 1: return point_fixed<1>(*this, span, u);
-    case 2: return point_fixed<2>(*this, span, u);
-    case 3: return point_fixed<3>(*this, span, u);
-    default: break;
+    case 1:
+      return point_fixed<1>(*this, span, u);
+    case 2:
+      return point_fixed<2>(*this, span, u);
+    case 3:
+      return point_fixed<3>(*this, span, u);
+    default:
+      break;
   }
   double n[kMaxOrder];
   basis_functions(knots, span, degree, u, n);

@@ -25,11 +25,11 @@ struct SamplingRule {
   double parametric_tolerance = 0.5;  // GLU_PARAMETRIC_TOLERANCE
   double u_step = 100, v_step = 100;  // GLU_U_STEP / GLU_V_STEP
   int max_subdivisions = 6;           // halvings allowed when a piece needs more than u_step
-  // Reproduce three Mesa GLU behaviours for curves exactly (the oracle tests switch this on):
-  // a piece still finer than 1/u_step after max_subdivisions halvings becomes one chord
-  // (Mesa divides by a zero step there), the object-space methods ignore the tolerance and
-  // take u_step steps per Bezier segment, and the parametric error reads the sampling
-  // tolerance. Off, Strale keeps to the tolerances as GLU 1.3 defines them.
+  // Reproduce Mesa GLU's behaviour for curves exactly (the oracle tests switch this on): a
+  // piece still finer than 1/u_step after max_subdivisions halvings becomes one chord (Mesa
+  // divides by a zero step there), the object-space methods ignore the tolerance and take
+  // u_step steps per Bezier segment, the parametric error reads the sampling tolerance, and
+  // rational curves hand homogeneous vertices. Off, Strale keeps to GLU 1.3's definitions.
   bool mesa_quirks = false;
   // Row-major 4x4 taking homogeneous object points to (pixel x * w, pixel y * w, 0, w);
   // identity for the object-space methods.

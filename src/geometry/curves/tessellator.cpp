@@ -190,7 +190,8 @@ void NurbsRenderer::nurbs_curve(int knot_count, const float* knots, int stride, 
 void NurbsRenderer::end_curve() {
   require(State::Curve, "end_curve");
   state_ = State::Idle;
-  for (const auto& [c, h] : curves_) emit_curve(c, h);
+  // GLU hands affine vertices; Mesa hands a rational curve's vertices homogeneous.
+  for (const auto& [c, rational] : curves_) emit_curve(c, rational && rule_.mesa_quirks);
   curves_.clear();
 }
 
@@ -273,7 +274,6 @@ void NurbsRenderer::nurbs_surface(int s_knot_count, const float* s_knots, int t_
     }
   s.validate();
   surface_ = std::move(s);
-  surface_h_ = rational;
   have_surface_ = true;
 }
 
@@ -373,29 +373,19 @@ void NurbsRenderer::emit_grid_vertex(const PatchGrid& g, int i, int j) {
   const Vec3& nn = g.normal[at];
   const float n[3] = {float(nn.x), float(nn.y), float(nn.z)};
   if (normal_) normal_(n);
+  // Surface vertices are affine, rational or not (GLU's rule, and Mesa's too).
   const Vec4& h = g.h[at];
-  float p[4];
-  if (surface_h_) {
-    p[0] = float(h.x), p[1] = float(h.y), p[2] = float(h.z), p[3] = float(h.w);
-  } else {
-    const double iw = 1.0 / h.w;
-    p[0] = float(h.x * iw), p[1] = float(h.y * iw), p[2] = float(h.z * iw);
-  }
-  if (vertex_) vertex_(p, surface_h_ ? 4 : 3);
+  const double iw = 1.0 / h.w;
+  const float p[3] = {float(h.x * iw), float(h.y * iw), float(h.z * iw)};
+  if (vertex_) vertex_(p, 3);
 }
 
 void NurbsRenderer::emit_vertex(double u, double v) {
   const SurfacePoint sp = surface_.evaluate(u, v);
   const float n[3] = {float(sp.normal.x), float(sp.normal.y), float(sp.normal.z)};
   if (normal_) normal_(n);
-  float p[4];
-  if (surface_h_) {
-    const Vec4 h = surface_.point_h(u, v);
-    p[0] = float(h.x), p[1] = float(h.y), p[2] = float(h.z), p[3] = float(h.w);
-  } else {
-    p[0] = float(sp.position.x), p[1] = float(sp.position.y), p[2] = float(sp.position.z);
-  }
-  if (vertex_) vertex_(p, surface_h_ ? 4 : 3);
+  const float p[3] = {float(sp.position.x), float(sp.position.y), float(sp.position.z)};
+  if (vertex_) vertex_(p, 3);
 }
 
 void NurbsRenderer::end_surface() {

@@ -5,7 +5,7 @@
 //   NurbsRenderer r;
 //   r.set_property(kGluSamplingMethod, kGluDomainDistance);
 //   r.set_property(kGluUStep, 10);
-//   r.set_vertex_callback([](const float* v, int n) { ... });  // n = 3, or 4 (homogeneous)
+//   r.set_vertex_callback([](const float* v, int n) { ... });  // n = 3: x, y, z
 //   r.begin_curve();
 //   r.nurbs_curve(12, knots, 4, ctl, 3, kMap1Vertex4);
 //   r.end_curve();
@@ -70,6 +70,8 @@ struct PatchGrid {
 class NurbsRenderer {
  public:
   using BeginCallback = std::function<void(Primitive)>;
+  // Vertices are affine x, y, z (count 3), as GLU specifies; with sampling().mesa_quirks a
+  // rational curve's vertices come as Mesa hands them, homogeneous w x, w y, w z, w (count 4).
   using VertexCallback = std::function<void(const float* v, int count)>;
   using NormalCallback = std::function<void(const float* n)>;
   using EndCallback = std::function<void()>;
@@ -111,9 +113,8 @@ class NurbsRenderer {
   enum class State { Idle, Curve, Surface, Trim };
   SamplingRule rule_;
   State state_ = State::Idle;
-  std::vector<std::pair<NurbsCurve, bool>> curves_;  // curve, homogeneous output
+  std::vector<std::pair<NurbsCurve, bool>> curves_;  // curve, rational input
   bool have_surface_ = false;
-  bool surface_h_ = false;
   NurbsSurface surface_;
   std::vector<TrimLoop> loops_;
   TrimLoop current_loop_;
