@@ -119,6 +119,12 @@ struct SurfaceInput {
   int s_stride = 0, t_stride = 3, s_order = 4, t_order = 4;
   bool rational = false;
   std::vector<std::vector<float>> trims;  // closed pwl loops, (u, v) pairs
+  // Closed NURBS trimming curves, GLU_MAP1_TRIM_3 (w u, w v, w per point).
+  struct NurbsTrim {
+    std::vector<float> knots, ctl;
+    int order = 3;
+  };
+  std::vector<NurbsTrim> nurbs_trims;
 };
 
 inline Output glu_surface(const SurfaceInput& in, const Settings& s) {
@@ -136,6 +142,12 @@ inline Output glu_surface(const SurfaceInput& in, const Settings& s) {
                 GLU_MAP1_TRIM_2);
     gluEndTrim(glu.get());
   }
+  for (const auto& t : in.nurbs_trims) {
+    gluBeginTrim(glu.get());
+    gluNurbsCurve(glu.get(), static_cast<GLint>(t.knots.size()), const_cast<float*>(t.knots.data()),
+                  3, const_cast<float*>(t.ctl.data()), t.order, GLU_MAP1_TRIM_3);
+    gluEndTrim(glu.get());
+  }
   gluEndSurface(glu.get());
   return out;
 }
@@ -151,6 +163,12 @@ inline Output strale_surface(const SurfaceInput& in, const Settings& s) {
   for (const auto& loop : in.trims) {
     r.begin_trim();
     r.pwl_curve(static_cast<int>(loop.size() / 2), loop.data(), 2, kMap1Trim2);
+    r.end_trim();
+  }
+  for (const auto& t : in.nurbs_trims) {
+    r.begin_trim();
+    r.nurbs_curve(static_cast<int>(t.knots.size()), t.knots.data(), 3, t.ctl.data(), t.order,
+                  kMap1Trim3);
     r.end_trim();
   }
   r.end_surface();

@@ -366,6 +366,35 @@ TEST(GluOracle, AffineVerticesUnlessMesaQuirks) {
     }
 }
 
+// A NURBS trimming curve (the exact circle, rational, in the parameter plane) through both.
+TEST(GluOracle, NurbsTrimCurveCutsTheDisc) {
+  const sc::NurbsSurface s = st::height_field();
+  st::SurfaceInput in;
+  in.s_knots.assign(s.knots_u.begin(), s.knots_u.end());
+  in.t_knots.assign(s.knots_v.begin(), s.knots_v.end());
+  for (const auto& p : s.points) in.ctl.insert(in.ctl.end(), {float(p.x), float(p.y), float(p.z)});
+  in.s_stride = 3 * s.count_v;
+  const double r = 0.7;
+  const sc::NurbsCurve circle = sc::nurbs_circle({1, 1.5, 0}, r);
+  st::SurfaceInput::NurbsTrim t;
+  t.knots.assign(circle.knots.begin(), circle.knots.end());
+  for (const auto& p : circle.points)
+    t.ctl.insert(t.ctl.end(), {float(p.x), float(p.y), float(p.w)});
+  in.nurbs_trims.push_back(t);
+  st::Settings set;
+  set.method = GLU_DOMAIN_DISTANCE;
+  set.u_step = set.v_step = 8;
+  const st::Output glu = st::glu_surface(in, set), ours = st::strale_surface(in, set);
+  EXPECT_NEAR(xy_area(glu), M_PI * r * r, 2e-2);
+  EXPECT_NEAR(xy_area(ours), M_PI * r * r, 2e-3);
+  for (const st::Output* o : {&glu, &ours})
+    for (const auto& strip : *o)
+      for (const auto& v : strip.vertices) {
+        EXPECT_NEAR(v[2], s.point(v[0], v[1]).z, 1e-5);
+        EXPECT_LE(std::hypot(v[0] - 1, v[1] - 1.5), r + 1e-5);
+      }
+}
+
 TEST(GluOracle, StraleRejectsWhatGluReportsAsErrors) {
   sc::NurbsRenderer r;
   const float knots[] = {0, 0, 0, 1, 0.5f, 1, 1};
@@ -381,4 +410,13 @@ TEST(GluOracle, StraleRejectsWhatGluReportsAsErrors) {
   EXPECT_THROW(r.set_property(sc::kGluSamplingMethod, 5), sc::CurveError);
   EXPECT_THROW(r.set_property(sc::kGluUStep, -1), sc::CurveError);
   EXPECT_THROW(r.set_property(sc::kGluAutoLoadMatrix, 1), sc::CurveError);
+  // A trimming loop that does not close.
+  const float s_knots[] = {0, 0, 1, 1};
+  const float net[12] = {0, 0, 0, 0, 1, 0, 1, 0, 0, 1, 1, 0};
+  r.begin_surface();
+  r.nurbs_surface(4, s_knots, 4, s_knots, 6, 3, net, 2, 2, sc::kMap2Vertex3);
+  r.begin_trim();
+  const float open[] = {0.1f, 0.1f, 0.9f, 0.1f, 0.9f, 0.9f};
+  r.pwl_curve(3, open, 2, sc::kMap1Trim2);
+  EXPECT_THROW(r.end_trim(), sc::CurveError);
 }

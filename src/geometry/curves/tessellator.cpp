@@ -43,13 +43,19 @@ std::vector<Vec4> read_points(int n, const float* ctl, int stride, int coords, b
   return pts;
 }
 
-// Steps for sampling a trim curve's Bezier segment in the parameter plane.
-int trim_steps(const BezierSegment& s, const SamplingRule& r) {
-  double len = 0;
-  for (size_t i = 0; i + 1 < s.points.size(); ++i)
-    len += math::length(s.points[i + 1].project() - s.points[i].project());
-  const double rate = std::max({r.u_step, r.v_step, 1.0});
-  return std::clamp(static_cast<int>(std::ceil(len * rate)), 4, 256);
+// Steps for a trim curve's Bezier segment: chords within `tol` of the curve in the parameter
+// plane, from the second differences of its (projected) control points.
+int trim_steps(const BezierSegment& s, double tol) {
+  const int p = static_cast<int>(s.points.size()) - 1;
+  double d2 = 0;
+  for (int i = 0; i + 2 <= p; ++i) {
+    const Vec3 d =
+        s.points[i + 2].project() - s.points[i + 1].project() * 2 + s.points[i].project();
+    d2 = std::max(d2, math::length(d));
+  }
+  d2 *= p * (p - 1);
+  const double n = std::ceil(std::sqrt(d2 / (8 * tol)));
+  return std::clamp(static_cast<int>(n), 1, 1024);
 }
 
 }  // namespace
@@ -162,8 +168,16 @@ void NurbsRenderer::nurbs_curve(int knot_count, const float* knots, int stride, 
     NurbsCurve c = NurbsCurve::make_homogeneous(
         order - 1, read_knots(knot_count, knots),
         read_points(n, ctl, stride, rational ? 3 : 2, rational, "trim curve"));
+    // A ten-thousandth of the surface's domain (GLU leaves the trim sampling to the
+    // implementation).
+    double size = 1;
+    if (have_surface_) {
+      const auto [u0, u1] = surface_.domain_u();
+      const auto [v0, v1] = surface_.domain_v();
+      size = std::max(u1 - u0, v1 - v0);
+    }
     for (const BezierSegment& s : to_bezier(c)) {
-      const int steps = trim_steps(s, rule_);
+      const int steps = trim_steps(s, 1e-4 * size);
       // Skip the first point when it continues the loop.
       for (int i = current_loop_.empty() ? 0 : 1; i <= steps; ++i) {
         const Vec3 p = c.point(s.u0 + (s.u1 - s.u0) * i / steps);
