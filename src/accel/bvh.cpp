@@ -43,8 +43,23 @@ int Bvh::build(std::vector<Ref>& refs, size_t begin, size_t end, int depth) {
     nodes_[index].first = uint32_t(begin);
     nodes_[index].count = uint16_t(n);
   };
-  if (n <= size_t(max_leaf_) || depth >= 60) {
+  if (n <= size_t(max_leaf_)) {
     make_leaf();
+    return index;
+  }
+  if (depth >= 48) {
+    // Pathological input (many coincident boxes): median splits from here on, which halve the
+    // count each level, so the traversal stack (128) is never exceeded.
+    int axis = max_axis(box.size());
+    std::nth_element(
+        refs.begin() + begin, refs.begin() + begin + n / 2, refs.begin() + end,
+        [&](const Ref& a, const Ref& b) { return a.centroid[axis] < b.centroid[axis]; });
+    size_t mid = begin + n / 2;
+    nodes_[index].axis = uint8_t(axis);
+    build(refs, begin, mid, depth + 1);
+    uint32_t right = uint32_t(build(refs, mid, end, depth + 1));
+    nodes_[index].first = right;
+    nodes_[index].count = 0;
     return index;
   }
   // Binned SAH along the centroid box's widest axis.
@@ -122,7 +137,7 @@ int Bvh::build(std::vector<Ref>& refs, size_t begin, size_t end, int depth) {
 bool Bvh::intersect(const RayInfo& ri, double tmin, double tmax, Hit& hit,
                     TestCounters* counters) const {
   if (nodes_.empty()) return false;
-  uint32_t stack[64];
+  uint32_t stack[128];
   int sp = 0;
   uint32_t idx = 0;
   bool found = false;

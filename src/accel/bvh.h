@@ -84,7 +84,7 @@ template <class Filter>
 bool Bvh::occluded(const RayInfo& ri, double tmin, double tmax, Filter&& filter,
                    TestCounters* counters) const {
   if (nodes_.empty()) return false;
-  uint32_t stack[64];
+  uint32_t stack[128];
   int sp = 0;
   uint32_t idx = 0;
   Hit h;

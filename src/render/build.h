@@ -43,6 +43,8 @@ struct RenderScene {
   std::vector<LightInfo> lights;
   shading::Rgb background;
   double background_transmit = 0;
+  // +UA: the background's transmit makes it see-through (alpha) instead of being ignored.
+  bool output_alpha = false;
   scene::GlobalSettings settings;
   CameraModel camera{scene::Camera{}};
   size_t finite_count = 0;

@@ -65,6 +65,7 @@ image::Image render(const scene::Scene& scene, const RenderOptions& opt, RenderS
   if (reg.x0 >= reg.x1 || reg.y0 >= reg.y1) return img;
 
   std::unique_ptr<RenderScene> rs = build_scene(scene, opt.warning);
+  rs->output_alpha = opt.output_alpha;
   int threads =
       opt.threads > 0 ? opt.threads : int(std::max(1u, std::thread::hardware_concurrency()));
   std::vector<ThreadStats> tstats(static_cast<size_t>(threads));
@@ -99,10 +100,19 @@ image::Image render(const scene::Scene& scene, const RenderOptions& opt, RenderS
   auto write_row = [&](int y) {
     for (int x = reg.x0; x < reg.x1; ++x) {
       image::Rgba& px = img.at(x, y);
+      if (opt.output_alpha) {
+        // Straight (unassociated) alpha in the file, as PNG defines it.
+        px.a = std::clamp(px.a, 0.f, 1.f);
+        float k = px.a > 0 ? 1 / px.a : 0;
+        px.r *= k;
+        px.g *= k;
+        px.b *= k;
+      } else {
+        px.a = 1;
+      }
       px.r = float(encode(px.r));
       px.g = float(encode(px.g));
       px.b = float(encode(px.b));
-      px.a = opt.output_alpha ? std::clamp(px.a, 0.f, 1.f) : 1.f;
     }
   };
 

@@ -168,7 +168,12 @@ TraceResult Tracer::trace(const Ray& ray, int level, double weight, ThreadStats&
   int skip = kind == RayKind::Camera ? 1 : kind == RayKind::Reflected ? 2 : 0;
   if (!nearest(ray, 0, math::BBox::kInf, hit, st, skip)) {
     r.color = scene_.background;
-    r.alpha = 1 - scene_.background_transmit;
+    r.alpha = 1;
+    if (scene_.output_alpha) {
+      // POV-Ray with +UA: colours are premultiplied by alpha until the image is written.
+      r.alpha = 1 - scene_.background_transmit;
+      r.color *= r.alpha;
+    }
     return r;
   }
   r.color = shade(ray, hit, level, weight, st, r.alpha);

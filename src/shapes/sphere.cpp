@@ -22,6 +22,7 @@ Hit Sphere::make_hit(const Ray& ray, double t) const {
 
 bool Sphere::intersect(const Ray& ray, double tmin, double tmax, Hit& hit) const {
   // The notes' A t^2 + 2 B t + C = 0, with early exits before the square root.
+  if (!(r2_ > 0)) return false;  // a point (or NaN) sphere is never hit
   Vec3 oc = ray.origin - center_;
   double b = dot(oc, ray.direction);
   double c = dot(oc, oc) - r2_;
@@ -38,6 +39,7 @@ bool Sphere::intersect(const Ray& ray, double tmin, double tmax, Hit& hit) const
 }
 
 void Sphere::intersect_all(const Ray& ray, double tmin, std::vector<Hit>& out) const {
+  if (!(r2_ > 0)) return;
   double t0, t1;
   if (!roots(ray, t0, t1)) return;
   if (t0 > tmin) out.push_back(make_hit(ray, t0));

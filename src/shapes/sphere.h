@@ -1,6 +1,8 @@
 // Sphere: |P - M|^2 = r^2, solved as in the notes (A t^2 + 2 B t + C = 0).
 #pragma once
 
+#include <cmath>
+
 #include "shapes/shape.h"
 
 namespace strale::shapes {
@@ -8,7 +10,10 @@ namespace strale::shapes {
 class Sphere final : public Shape {
  public:
   Sphere(const Vec3& center, double radius)
-      : Shape(ShapeKind::Sphere), center_(center), radius_(radius), r2_(radius * radius) {}
+      : Shape(ShapeKind::Sphere),
+        center_(center),
+        radius_(std::fabs(radius)),
+        r2_(radius * radius) {}
 
   bool intersect(const Ray& ray, double tmin, double tmax, Hit& hit) const override;
   void intersect_all(const Ray& ray, double tmin, std::vector<Hit>& out) const override;

@@ -99,3 +99,24 @@ TEST(Bvh, EmptyNeverHits) {
   shapes::Hit h;
   EXPECT_FALSE(bvh.intersect(accel::RayInfo({{0, 0, 0}, {0, 0, 1}}), 0, 1e30, h, nullptr));
 }
+
+TEST(Bvh, ManyCoincidentShapesStayTraversable) {
+  std::vector<std::unique_ptr<shapes::Shape>> owned;
+  std::vector<const shapes::Shape*> ptrs;
+  for (int i = 0; i < 5000; ++i) {
+    owned.push_back(std::make_unique<shapes::Sphere>(Vec3{0, 0, 0}, 1 + (i % 3) * 1e-9));
+    ptrs.push_back(owned.back().get());
+  }
+  accel::Bvh bvh(ptrs);
+  EXPECT_LT(bvh.depth(), 128);
+  shapes::Hit h;
+  ASSERT_TRUE(
+      bvh.intersect(accel::RayInfo({{0, 0, -5}, {0, 0, 1}}), shapes::kMinT, 1e30, h, nullptr));
+  EXPECT_NEAR(h.t, 4, 1e-8);
+}
+
+TEST(Sphere, DegenerateRadiusIsNeverHit) {
+  shapes::Sphere s({0, 0, 0}, 0);
+  shapes::Hit h;
+  EXPECT_FALSE(s.intersect({{0, 0, -5}, {0, 0, 1}}, shapes::kMinT, 1e30, h));
+}

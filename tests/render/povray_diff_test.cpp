@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <unistd.h>
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -48,6 +50,7 @@ bool povray(const fs::path& scene, int w, int h, const std::string& switches, co
 
 struct Result {
   double psnr, ssim;
+  double max_alpha_error = 0;
 };
 
 Result compare(const fs::path& scene, int w, int h, const std::string& pov_switches,
@@ -64,7 +67,12 @@ Result compare(const fs::path& scene, int w, int h, const std::string& pov_switc
   o.width = w;
   o.height = h;
   image::Image mine = render::render(sc, o, nullptr);
-  return {image::psnr(mine, golden), image::ssim8(mine, golden)};
+  Result r{image::psnr(mine, golden), image::ssim8(mine, golden)};
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      r.max_alpha_error =
+          std::max(r.max_alpha_error, double(std::fabs(mine.at(x, y).a - golden.at(x, y).a)));
+  return r;
 }
 
 const fs::path kDir = fs::path(STRALE_SOURCE_DIR) / "tests/render/pov";
@@ -104,4 +112,13 @@ TEST(PovRayDifferentialEx3, AntialiasingMethod1WithoutJitter) {
   Result r = compare(fs::path(STRALE_SOURCE_DIR) / "examples/Ex3.pov", 256, 256, "+A0.3 -J", o);
   EXPECT_GE(r.psnr, 45);
   EXPECT_GE(r.ssim, 0.998);
+}
+
+TEST(PovRayDifferentialAlpha, TransparentBackgroundAndStraightAlpha) {
+  if (!have_povray()) GTEST_SKIP() << "povray not installed";
+  render::RenderOptions o;
+  o.output_alpha = true;
+  Result r = compare(kDir / "alpha_background.pov", 64, 48, "-A +UA", o);
+  EXPECT_GE(r.psnr, 50);
+  EXPECT_LE(r.max_alpha_error, 1.5 / 255);
 }

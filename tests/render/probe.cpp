@@ -35,6 +35,8 @@ int main(int argc, char** argv) {
     if (a.rfind("+A", 0) == 0) {
       opt.antialias = true;
       if (a.size() > 2) opt.aa_threshold = std::atof(a.c_str() + 2);
+    } else if (a == "+UA") {
+      opt.output_alpha = true;
     } else if (a == "-J") {
       opt.jitter = false;
     } else if (a.rfind("+WT", 0) == 0) {
@@ -102,7 +104,9 @@ int main(int argc, char** argv) {
   double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("render %.3f s  rays %lld shadow %lld refl %lld samples %lld maxlevel %d\n", secs,
               st.rays, st.shadow_rays, st.reflected_rays, st.samples, st.max_level_reached);
-  if (auto e = image::write_image(img, out, {})) std::fprintf(stderr, "%s\n", e->c_str());
+  image::WriteOptions wo;
+  wo.alpha = opt.output_alpha;
+  if (auto e = image::write_image(img, out, wo)) std::fprintf(stderr, "%s\n", e->c_str());
   if (!ref.empty()) {
     image::Image r;
     if (auto e = image::read_png(ref, r)) {
