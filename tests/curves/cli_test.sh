@@ -32,4 +32,7 @@ expect_error "too few" bspline --degree 3 --points "0,0;1,1"
 expect_error "degree" bspline --degree -1 --points "0,0;1,1"
 expect_error "must end in .svg or .png" chaikin --points "0,0;1,1" -o "$tmp/x.gif"
 expect_error "too few" chaikin --points "0,0" --iterations 2
+expect_error "--samples: need 2 to" bezier --points "0,0;1,1" --samples 1
+expect_error "would exceed 2^24 points" chaikin --points "0,0;1,1" --iterations 40
+expect_error "needs 2 or 3 coordinates" bezier --points "0,0,0,0;1,1"
 echo "strale-curve CLI: all checks passed"

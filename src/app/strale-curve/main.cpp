@@ -66,8 +66,8 @@ int run_curve(const std::string& kind, const CurveArgs& a) {
     tool::write_figure(tool::curve_figure(c, title), a.output);
     return 0;
   }
-  if (a.samples < 2)
-    throw sc::CurveError("--samples: need at least 2, got " + std::to_string(a.samples));
+  if (a.samples < 2 || a.samples > 100000000)
+    throw sc::CurveError("--samples: need 2 to 100000000, got " + std::to_string(a.samples));
   std::vector<Vec3> out(a.samples);
   sc::CurveSampler(c).sample_uniform(a.samples, out.data());
   print_points(out);
