@@ -114,6 +114,16 @@ TEST(Curve, DerivativesEqualFiniteDifferences) {
   }
 }
 
+TEST(Curve, DeBoorMatchesTheBasisSum) {
+  for (const sc::NurbsCurve& c : {test_curve(), sc::nurbs_circle()}) {
+    const auto [a, b] = c.domain();
+    for (int i = 0; i <= 400; ++i) {
+      const double u = a + (b - a) * i / 400;
+      EXPECT_LT(strale::math::length(sc::de_boor(c, u).project() - c.point(u)), 1e-13);
+    }
+  }
+}
+
 TEST(Curve, SamplerMatchesDirectEvaluation) {
   const auto c = test_curve();
   const sc::CurveSampler s(c);

@@ -151,6 +151,22 @@ Vec3 NurbsCurve::tangent(double u) const {
   return d[1];
 }
 
+Vec4 de_boor(const NurbsCurve& c, double u) {
+  const auto [a, b] = c.domain();
+  u = std::clamp(u, a, b);
+  const int p = c.degree;
+  const int k = find_span(c.knots, p, c.size(), u);
+  Vec4 d[kMaxOrder];
+  for (int j = 0; j <= p; ++j) d[j] = c.points[k - p + j];
+  for (int r = 1; r <= p; ++r)
+    for (int j = p; j >= r; --j) {
+      const double lo = c.knots[k - p + j], hi = c.knots[k + 1 + j - r];
+      const double alpha = (u - lo) / (hi - lo);
+      d[j] = d[j - 1] * (1 - alpha) + d[j] * alpha;
+    }
+  return d[p];
+}
+
 CurveSampler::CurveSampler(const NurbsCurve& curve) : order_(curve.order()) {
   const int p = curve.degree;
   const int n = curve.size();

@@ -42,6 +42,10 @@ struct NurbsCurve {
   Vec3 tangent(double u) const;  // first derivative
 };
 
+// de Boor's algorithm, the B-spline counterpart of de Casteljau's construction: repeated
+// linear interpolation of the span's p+1 homogeneous points. Same result as point_h.
+Vec4 de_boor(const NurbsCurve& c, double u);
+
 // Samples a curve fast at many parameters: each knot span is turned once into power-basis
 // polynomials of the homogeneous coordinates, so a point costs one Horner pass and a division.
 class CurveSampler {
