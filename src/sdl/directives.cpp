@@ -105,11 +105,16 @@ void Interpreter::directive(const Token& hash) {
       std::string s = parse_string();
       fail(k, "#error: " + s);
     }
-    case Kw::k_switch:
+    case Kw::k_default: parse_default(k); return;
+    case Kw::k_switch: do_switch(k); return;
     case Kw::k_case:
     case Kw::k_range:
-    case Kw::k_break:
-    case Kw::k_default:
+      // Reached while running a case: fall through it, as POV-Ray does.
+      if (frames_.empty() || frames_.back().kind != FrameKind::Switch)
+        fail(k, "#" + std::string(keyword_name(k.kw())) + " outside a #switch");
+      case_matches(k.is(Kw::k_range), 0);
+      return;
+    case Kw::k_break: do_break(k); return;
     case Kw::k_fopen:
     case Kw::k_fclose:
     case Kw::k_read:
@@ -142,7 +147,8 @@ void Interpreter::do_declare(const Token& kw, bool local) {
 }
 
 // Skips tokens (running nothing) to the #end, #else or #elseif that closes the current block.
-Interpreter::SkipStop Interpreter::skip_until(const Token& opener, bool stop_at_else) {
+Interpreter::SkipStop Interpreter::skip_until(const Token& opener, bool stop_at_else,
+                                              bool stop_at_case) {
   int depth = 0;
   const auto& toks = files_[pos_.file].lexed.tokens;
   for (;;) {
@@ -178,9 +184,16 @@ Interpreter::SkipStop Interpreter::skip_until(const Token& opener, bool stop_at_
         }
         break;
       case Kw::k_elseif:
-        if (depth == 0 && stop_at_else) {
+        if (depth == 0 && stop_at_else && !stop_at_case) {
           ++pos_.index;
           return SkipStop::Elseif;
+        }
+        break;
+      case Kw::k_case:
+      case Kw::k_range:
+        if (depth == 0 && stop_at_case) {
+          ++pos_.index;
+          return k.is(Kw::k_case) ? SkipStop::Case : SkipStop::Range;
         }
         break;
       default:
@@ -205,7 +218,65 @@ void Interpreter::do_if(const Token& kw, double cond) {
   }
 }
 
+// The ( value ) of #case or ( low, high ) of #range, read without looking past the ')'.
+bool Interpreter::case_matches(bool range, double value) {
+  expect(Sym::LParen, range ? "after #range" : "after #case");
+  double a = parse_float(), b = a;
+  if (range) {
+    expect(Sym::Comma, "between the bounds of #range");
+    b = parse_float();
+  }
+  if (!accept_raw(Sym::RParen)) {
+    Token t = next();
+    fail(t, "expected ')', found " + describe(t));
+  }
+  return range ? (value >= a && value <= b) : value == a;
+}
+
+void Interpreter::do_switch(const Token& kw) {
+  double v = parse_paren_condition();
+  Frame f{FrameKind::Switch, pos_, kw};
+  f.end = v;
+  frames_.push_back(f);
+  for (;;) {
+    SkipStop s = skip_until(kw, true, true);
+    if (s == SkipStop::End) {
+      frames_.pop_back();
+      return;
+    }
+    if (s == SkipStop::Else) return;
+    if (s == SkipStop::Case || s == SkipStop::Range) {
+      if (case_matches(s == SkipStop::Range, v)) return;
+    }
+  }
+}
+
+// #break leaves the innermost #switch (or loop), closing the #if blocks opened inside it.
+void Interpreter::do_break(const Token& kw) {
+  int ifs = 0;
+  for (auto it = frames_.rbegin(); it != frames_.rend(); ++it) {
+    if (it->kind == FrameKind::If || it->kind == FrameKind::Else) {
+      ++ifs;
+      continue;
+    }
+    if (it->kind == FrameKind::Switch || it->kind == FrameKind::While || it->kind == FrameKind::For) {
+      Token opener = it->at;
+      frames_.resize(frames_.size() - ifs - 1);
+      for (int i = 0; i <= ifs; ++i) skip_until(opener, false);
+      return;
+    }
+    break;
+  }
+  fail(kw, "#break outside a #switch or loop");
+}
+
 void Interpreter::do_else(const Token& kw) {
+  if (!frames_.empty() && frames_.back().kind == FrameKind::Switch && kw.is(Kw::k_else)) {
+    Token opener = frames_.back().at;
+    frames_.pop_back();
+    skip_until(opener, false);
+    return;
+  }
   if (frames_.empty() || frames_.back().kind != FrameKind::If)
     fail(kw, "#" + std::string(keyword_name(kw.kw())) + " without a matching #if");
   Token opener = frames_.back().at;
@@ -254,6 +325,7 @@ void Interpreter::do_end(const Token& kw) {
   switch (f.kind) {
     case FrameKind::If:
     case FrameKind::Else:
+    case FrameKind::Switch:
       frames_.pop_back();
       return;
     case FrameKind::While:

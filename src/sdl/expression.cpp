@@ -40,6 +40,8 @@ const char* value_type_name(ValueType t) {
       return "transform";
     case ValueType::Macro:
       return "macro";
+    case ValueType::Function: return "function";
+    case ValueType::ColorMap: return "color_map";
   }
   return "?";
 }
@@ -289,6 +291,8 @@ struct Evaluator {
       case Tok::Ident: {
         Value* v = in.lookup(t.index);
         if (!v) in.fail(t, "undeclared identifier '" + in.ident_name(t) + "'");
+        if (v->type == ValueType::Function)
+          in.not_supported(t, "calling the user function '" + in.ident_name(t) + "'");
         if (!v->is_numeric() && v->type != ValueType::String)
           in.fail(t, "'" + in.ident_name(t) + "' is a " + value_type_name(v->type) +
                          " identifier; a float, vector, colour or string is expected here");
@@ -422,6 +426,20 @@ bool Interpreter::parse_bool_optional() {
 
 Value Interpreter::parse_rvalue() {
   Token t = peek();
+  // Strings take no operators: read them without look-ahead, so a directive on the next line
+  // runs only after this one.
+  bool is_string = t.kind == Tok::String;
+  if (t.kind == Tok::Ident) {
+    Value* v = lookup(t.index);
+    is_string = v && v->type == ValueType::String;
+  } else if (t.kind == Tok::Keyword) {
+    switch (t.kw()) {
+      case Kw::k_str: case Kw::k_concat: case Kw::k_chr: case Kw::k_substr: case Kw::k_strupr:
+      case Kw::k_strlwr: case Kw::k_vstr: case Kw::k_input_file_name: is_string = true; break;
+      default: break;
+    }
+  }
+  if (is_string) return Value::string(parse_string());
   if (t.kind == Tok::Ident) {
     Value* v = lookup(t.index);
     if (v && !v->is_numeric() && v->type != ValueType::String && v->type != ValueType::Macro) {
@@ -443,8 +461,16 @@ Value Interpreter::parse_rvalue() {
         return Value::of(ValueType::Pigment, parse_pigment(t));
       case Kw::k_finish:
         return Value::of(ValueType::Finish, parse_finish(t));
-      case Kw::k_texture:
-        return Value::of(ValueType::Texture, parse_texture(t));
+      case Kw::k_texture: {
+        auto tex = parse_texture(t);
+        // Further texture { } blocks make a layered texture: recorded, the first one is used.
+        while (peek_raw().is(Kw::k_texture)) {
+          Token layer = next();
+          note_unsupported(layer, "layered textures (only the first layer is used)");
+          parse_texture(layer);
+        }
+        return Value::of(ValueType::Texture, tex);
+      }
       case Kw::k_interior:
         return Value::of(ValueType::Interior, parse_interior(t));
       case Kw::k_camera:
@@ -453,15 +479,15 @@ Value Interpreter::parse_rvalue() {
         auto tr = std::make_shared<const scene::Transform>(parse_transform_block());
         return Value::of(ValueType::Transform, tr);
       }
+      case Kw::k_function: return parse_function(t);
+      case Kw::k_color_map:
+      case Kw::k_colour_map: return parse_color_map(t);
       case Kw::k_array:
-      case Kw::k_function:
       case Kw::k_spline:
       case Kw::k_normal:
       case Kw::k_material:
       case Kw::k_media:
       case Kw::k_density:
-      case Kw::k_color_map:
-      case Kw::k_colour_map:
       case Kw::k_pigment_map:
       case Kw::k_normal_map:
       case Kw::k_texture_map:
@@ -477,6 +503,64 @@ Value Interpreter::parse_rvalue() {
     unget();
   }
   return parse_expression();
+}
+
+// function [(a, b, ...)] { body }: the body's tokens are recorded, not yet compiled.
+Value Interpreter::parse_function(const Token& kw) {
+  auto f = std::make_shared<FunctionDef>();
+  f->where = where(kw);
+  if (accept(Sym::LParen)) {
+    for (;;) {
+      Token p = next();
+      if (p.is(Sym::RParen)) break;
+      if (p.kind == Tok::Ident) f->params.push_back(p.index);
+      else if (!p.is(Kw::k_x) && !p.is(Kw::k_y) && !p.is(Kw::k_z) && !p.is(Kw::k_u) && !p.is(Kw::k_v))
+        fail(p, "expected a parameter name, found " + describe(p));
+      Token c = next();
+      if (c.is(Sym::RParen)) break;
+      if (!c.is(Sym::Comma)) fail(c, "expected ',' or ')' in the parameter list, found " + describe(c));
+    }
+  }
+  Token open = next();
+  if (!open.is(Sym::LBrace)) fail(open, "expected '{' to start the function body, found " + describe(open));
+  f->file = open.file;
+  f->begin = pos_.index - 1;
+  skip_block(open, "");
+  f->end = pos_.index;
+  return Value::of(ValueType::Function, std::shared_ptr<const FunctionDef>(f));
+}
+
+// color_map { [f colour] ... } (also the old [f1, f2 colour colour] form is refused clearly).
+Value Interpreter::parse_color_map(const Token& kw) {
+  expect_lbrace("color_map");
+  auto m = std::make_shared<ColorMap>();
+  Token first = peek();
+  if (first.kind == Tok::Ident) {
+    Value* v = lookup(first.index);
+    if (v && v->type == ValueType::ColorMap) {
+      next();
+      *m = *v->get<ColorMap>();
+    }
+  }
+  for (;;) {
+    Token t = next();
+    if (t.is(Sym::RBrace)) break;
+    if (t.kind == Tok::End) fail(kw, "unclosed '{' (end of file reached before its '}')");
+    if (!t.is(Sym::LBracket)) fail(t, "expected '[' to start a colour map entry, found " + describe(t));
+    double at = parse_float();
+    accept(Sym::Comma);
+    if (starts_float(peek())) {  // the old form [from, to colour colour]
+      double to = parse_float();
+      scene::Color c1 = parse_color();
+      scene::Color c2 = parse_color();
+      m->entries.emplace_back(at, c1);
+      m->entries.emplace_back(to, c2);
+    } else {
+      m->entries.emplace_back(at, parse_color());
+    }
+    expect(Sym::RBracket, "to end the colour map entry");
+  }
+  return Value::of(ValueType::ColorMap, std::shared_ptr<const ColorMap>(m));
 }
 
 }  // namespace strale::sdl

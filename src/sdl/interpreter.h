@@ -25,7 +25,7 @@ struct Position {
   int index = 0;
 };
 
-enum class FrameKind { If, Else, While, For, Macro, Include };
+enum class FrameKind { If, Else, While, For, Switch, Macro, Include };
 
 // One open block of the running program: conditionals, loops, macro calls and include files.
 struct Frame {
@@ -95,6 +95,8 @@ class Interpreter {
   double parse_float_optional(double absent);
   bool starts_float(const Token& t);
   Value parse_rvalue();  // anything #declare accepts
+  Value parse_function(const Token& kw);
+  Value parse_color_map(const Token& kw);
   void skip_optional_comma() { accept(Sym::Comma); }
 
   // ---------------------------------------------------------------- scene items
@@ -110,6 +112,8 @@ class Interpreter {
   std::shared_ptr<const scene::Interior> parse_interior(const Token& open);
   void skip_block(const Token& open, const std::string& what);  // records an unsupported feature
   void parse_object_mods(scene::Object& o, const Token& kw);
+  std::shared_ptr<scene::Texture> own_texture(scene::Object& o);
+  void parse_default(const Token& kw);
   void parse_clip_or_bound(scene::Object& o, const Token& kw, bool clip);
   Value parse_light(const Token& open);  // light.cpp
   Value parse_light_mods(const Token& open, scene::Light light);
@@ -124,8 +128,11 @@ class Interpreter {
   Token raw_next();
   void directive(const Token& hash);
   bool end_of_file(const Token& eof);
-  enum class SkipStop { End, Else, Elseif };
-  SkipStop skip_until(const Token& opener, bool stop_at_else);
+  enum class SkipStop { End, Else, Elseif, Case, Range };
+  SkipStop skip_until(const Token& opener, bool stop_at_else, bool stop_at_case = false);
+  void do_switch(const Token& kw);
+  void do_break(const Token& kw);
+  bool case_matches(bool range, double value);
   void invoke_macro(const Token& name, const std::shared_ptr<const Macro>& m);
   void open_include(const Token& at, const std::string& file);
   std::string find_include(const std::string& name, int from_file) const;
@@ -157,7 +164,8 @@ class Interpreter {
   scene::Scene scene_;
   std::string scene_dir_;
   std::unordered_set<const scene::Object*> unsplit_;
-  std::vector<scene::ObjectPtr> keep_alive_;  // bounded/clipped: counted whole in the stats
+  std::vector<scene::ObjectPtr> keep_alive_;
+  std::shared_ptr<const scene::Texture> default_texture_;  // set by #default; null: POV-Ray's  // bounded/clipped: counted whole in the stats
 };
 
 // Guards the C++ recursion of nested constructs so a hostile scene cannot exhaust the stack.

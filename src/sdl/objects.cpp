@@ -63,9 +63,10 @@ bool Interpreter::is_object_start(const Token& t) {
 
 // The object's texture, copied so it can be changed; a new one lives in the object's current
 // space (POV-Ray attaches textures in world space at the moment they are written).
-static std::shared_ptr<scene::Texture> own_texture(scene::Object& o) {
+std::shared_ptr<scene::Texture> Interpreter::own_texture(scene::Object& o) {
   if (o.texture) return std::make_shared<scene::Texture>(*o.texture);
-  auto t = std::make_shared<scene::Texture>();
+  auto t = default_texture_ ? std::make_shared<scene::Texture>(*default_texture_)
+                            : std::make_shared<scene::Texture>();
   t->transform = o.transform.inverse();
   return t;
 }

@@ -52,7 +52,16 @@ void Interpreter::parse_top_level(const Token& t) {
         ++scene_.stats.light_sources;
         return;
       }
-      const auto& o = v.get<scene::Object>();
+      scene::ObjectPtr o = v.get<scene::Object>();
+      if (!o->texture && default_texture_) {  // POV-Ray gives untextured objects the default
+        auto copy = std::make_shared<scene::Object>(*o);
+        copy->texture = own_texture(*copy);
+        if (unsplit_.count(o.get())) {
+          unsplit_.insert(copy.get());
+          keep_alive_.push_back(copy);
+        }
+        o = copy;
+      }
       std::vector<scene::Light> inner;
       collect_lights(*o, scene::Transform(), inner);
       scene_.stats.light_sources += static_cast<int>(inner.size());

@@ -202,6 +202,10 @@ Token Interpreter::fetch() {
     ++pos_.index;
     if (t.kind == Tok::Symbol && t.sym() == Sym::Hash) {
       directive(t);
+      if (ungot_) {  // the directive looked one token ahead: that token comes next
+        ungot_ = false;
+        return last_;
+      }
       continue;
     }
     if (t.kind == Tok::Ident) {
@@ -229,7 +233,8 @@ bool Interpreter::end_of_file(const Token& eof) {
       case FrameKind::Macro:
         fail(f.at, "macro body has no #end");
       default: {
-        const char* what = f.kind == FrameKind::While ? "#while"
+        const char* what = f.kind == FrameKind::While    ? "#while"
+                           : f.kind == FrameKind::Switch ? "#switch"
                            : f.kind == FrameKind::For ? "#for"
                                                       : "#if";
         fail(f.at, std::string(what) + " has no matching #end before the end of the file");

@@ -297,7 +297,8 @@ std::shared_ptr<const scene::Finish> Interpreter::parse_finish(const Token& kw) 
 scene::TexturePtr Interpreter::parse_texture(const Token& kw) {
   expect_lbrace("texture");
   NestGuard guard(*this, kw);
-  auto tex = std::make_shared<scene::Texture>();
+  auto tex = default_texture_ ? std::make_shared<scene::Texture>(*default_texture_)
+                              : std::make_shared<scene::Texture>();
   take_identifier(*this, ValueType::Texture, tex);
   tex->where = where(kw);
   for (;;) {
@@ -391,6 +392,33 @@ std::shared_ptr<const scene::Interior> Interpreter::parse_interior(const Token& 
     }
   }
   return in;
+}
+
+// #default { ... } and default { ... }: later textures start from these components.
+void Interpreter::parse_default(const Token& kw) {
+  expect_lbrace("default");
+  auto d = default_texture_ ? std::make_shared<scene::Texture>(*default_texture_)
+                            : std::make_shared<scene::Texture>();
+  for (;;) {
+    Token t = next();
+    if (t.is(Sym::RBrace)) break;
+    if (t.kind == Tok::End) fail(kw, "unclosed '{' (end of file reached before its '}')");
+    if (t.is(Kw::k_texture)) {
+      auto tex = parse_texture(t);
+      d->pigment = tex->pigment;
+      d->finish = tex->finish;
+    } else if (t.is(Kw::k_pigment)) {
+      d->pigment = parse_pigment(t);
+    } else if (t.is(Kw::k_finish)) {
+      d->finish = parse_finish(t);
+    } else if (t.is(Kw::k_normal)) {
+      expect_lbrace("normal");
+      skip_block(t, "default normal");
+    } else {
+      fail(t, "expected texture, pigment, finish or normal in default { }, found " + describe(t));
+    }
+  }
+  default_texture_ = d;
 }
 
 }  // namespace strale::sdl

@@ -25,7 +25,9 @@ enum class ValueType : uint8_t {
   Interior,
   Camera,
   Transform,
-  Macro
+  Macro,
+  Function,
+  ColorMap
 };
 
 const char* value_type_name(ValueType t);
@@ -37,6 +39,18 @@ struct Macro {
   int file = 0;        // where the body starts
   int body_index = 0;  // token index just after the parameter list
   scene::SourceLocation where;
+};
+
+// A user function as written: its tokens are kept for the function compiler of a later issue.
+struct FunctionDef {
+  std::vector<int> params;
+  int file = 0, begin = 0, end = 0;  // token range of the body, braces included
+  scene::SourceLocation where;
+};
+
+// color_map { [value colour] ... }
+struct ColorMap {
+  std::vector<std::pair<double, scene::Color>> entries;
 };
 
 // The camera as the language builds it: the description's camera plus what later items need.
@@ -52,7 +66,8 @@ using ValueRef =
                  std::shared_ptr<const scene::Light>, scene::PigmentPtr,
                  std::shared_ptr<const scene::Finish>, scene::TexturePtr,
                  std::shared_ptr<const scene::Interior>, std::shared_ptr<const CameraState>,
-                 std::shared_ptr<const scene::Transform>, std::shared_ptr<const Macro>>;
+                 std::shared_ptr<const scene::Transform>, std::shared_ptr<const Macro>,
+                 std::shared_ptr<const FunctionDef>, std::shared_ptr<const ColorMap>>;
 
 struct Value {
   ValueType type = ValueType::None;

@@ -46,7 +46,7 @@ TEST_P(Oracle, DebugOutputMatchesPovRay) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Sdl, Oracle, ::testing::Values("expressions", "colors", "directives"));
+INSTANTIATE_TEST_SUITE_P(Sdl, Oracle, ::testing::Values("expressions", "colors", "directives", "switch"));
 
 }  // namespace
 }  // namespace strale::sdl::test
