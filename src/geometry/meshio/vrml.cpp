@@ -184,7 +184,7 @@ class Parser {
     v.nodes.push_back(node_from(t));
   }
 
-  static constexpr int kMaxDepth = 1000;  // keeps hostile input from exhausting the stack
+  static constexpr int kMaxDepth = 100;  // keeps hostile input from exhausting the stack
   TextCursor c_;
   std::map<std::string, NodePtr> defs_;
   int depth_ = 0;
