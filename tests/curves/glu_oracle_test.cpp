@@ -261,6 +261,49 @@ TEST(GluOracle, UntrimmedSurfaceDomainDistanceSameGrid) {
   }
 }
 
+// Strale's own surface rules (GLU counts differ here): object-space path length bounds every
+// quad edge, object-space parametric error bounds the distance of quad centres to the surface.
+TEST(GluOracle, StraleSurfaceSamplingKeepsTheTolerance) {
+  const sc::NurbsSurface s = st::height_field();
+  st::SurfaceInput in;
+  in.s_knots.assign(s.knots_u.begin(), s.knots_u.end());
+  in.t_knots.assign(s.knots_v.begin(), s.knots_v.end());
+  for (const auto& p : s.points) in.ctl.insert(in.ctl.end(), {float(p.x), float(p.y), float(p.z)});
+  in.s_stride = 3 * s.count_v;
+  st::Settings set;
+  set.method = GLU_OBJECT_PATH_LENGTH;
+  set.sampling_tolerance = 0.05f;
+  double longest = 0;
+  for (const auto& strip : st::strale_surface(in, set)) {
+    ASSERT_EQ(strip.type, GL_QUAD_STRIP);
+    const auto& v = strip.vertices;
+    for (size_t i = 0; i + 1 < v.size(); ++i) {
+      auto d = [&](size_t a, size_t b) {
+        return std::sqrt(std::pow(v[a][0] - v[b][0], 2) + std::pow(v[a][1] - v[b][1], 2) +
+                         std::pow(v[a][2] - v[b][2], 2));
+      };
+      if (i % 2 == 0) longest = std::max(longest, d(i, i + 1));        // across the strip
+      if (i + 2 < v.size()) longest = std::max(longest, d(i, i + 2));  // along it
+    }
+  }
+  EXPECT_LE(longest, 0.05 * 1.001);
+  EXPECT_GT(longest, 0.02);  // and not absurdly fine
+  set.method = GLU_OBJECT_PARAMETRIC_ERROR;
+  set.parametric_tolerance = 1e-3f;
+  double worst = 0;
+  for (const auto& strip : st::strale_surface(in, set)) {
+    const auto& v = strip.vertices;
+    for (size_t i = 0; i + 3 < v.size(); i += 2) {
+      // The quad's centre against the surface at the same (x, y) = (u, v).
+      double c[3] = {0, 0, 0};
+      for (size_t k = i; k < i + 4; ++k)
+        for (int a = 0; a < 3; ++a) c[a] += v[k][a] / 4;
+      worst = std::max(worst, std::fabs(c[2] - s.point(c[0], c[1]).z));
+    }
+  }
+  EXPECT_LE(worst, 1e-3);
+}
+
 namespace {
 
 double xy_area(const st::Output& out) {

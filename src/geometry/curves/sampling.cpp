@@ -157,7 +157,8 @@ void patch_steps(const std::vector<Vec4>& net, int order_u, int order_v, double 
   std::vector<math::Vec3> cart;
   const int k = path_length(rule.method) ? 1 : 2;
   double du = 0, dv = 0;
-  if (project(screen, cart)) {
+  const bool projected = project(screen, cart);
+  if (projected) {
     std::vector<math::Vec3> line;
     for (int j = 0; j < order_v; ++j) {  // rows along u
       line.clear();
@@ -169,7 +170,34 @@ void patch_steps(const std::vector<Vec4>& net, int order_u, int order_v, double 
       dv = std::max(dv, derivative_bound(line, k, rv));
     }
   }
-  const double su = step_from_bound(rule, du, ru), sv = step_from_bound(rule, dv, rv);
+  double su, sv;
+  if (k == 1) {
+    su = step_from_bound(rule, du, ru);
+    sv = step_from_bound(rule, dv, rv);
+  } else {
+    // A flat triangle of sides hu, hv is off the surface by at most
+    // (hu^2 |S_uu| + hv^2 |S_vv|) / 8 + hu hv |S_uv| / 4: give each term a third.
+    SamplingRule third = rule;
+    third.parametric_tolerance = rule.parametric_tolerance / 3;
+    su = step_from_bound(third, du, ru);
+    sv = step_from_bound(third, dv, rv);
+    double duv = 0;  // bound on the mixed partial from the net's twist vectors
+    if (projected && order_u > 1 && order_v > 1) {
+      for (int i = 0; i + 1 < order_u; ++i)
+        for (int j = 0; j + 1 < order_v; ++j) {
+          const math::Vec3 t = cart[(i + 1) * order_v + j + 1] - cart[(i + 1) * order_v + j] -
+                               cart[i * order_v + j + 1] + cart[i * order_v + j];
+          duv = std::max(duv, math::length(t));
+        }
+      duv *= (order_u - 1) * (order_v - 1) / (ru * rv);
+    }
+    const double limit = 4 * third.parametric_tolerance;  // hu hv duv <= 4 tol / 3
+    if (duv > 0 && su * sv * duv > limit) {
+      const double scale = std::sqrt(limit / (su * sv * duv));
+      su *= scale;
+      sv *= scale;
+    }
+  }
   // Enough steps to meet the bound, at least one per patch, capped against runaway input.
   auto count = [](double range, double step) {
     return std::max(1, static_cast<int>(std::min(std::ceil(range / step - 1e-9), 4096.0)));

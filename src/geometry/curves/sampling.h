@@ -55,8 +55,9 @@ void curve_pieces(const std::vector<Vec4>& bezier, double u0, double u1, const S
 
 // Steps (nu, nv) for one Bezier patch of order_u x order_v homogeneous points (row i along
 // u: net[i * order_v + j]) over ranges ru x rv. Domain distance gives max(1, floor(step *
-// range)) per direction, as GLU does for untrimmed surfaces; the other methods bound the
-// partial derivatives over the net.
+// range)) per direction, as GLU does for untrimmed surfaces; path length bounds the first
+// partials over the net; parametric error bounds the flat triangles' distance to the surface
+// by the second partials and the twist, a third of the tolerance each.
 void patch_steps(const std::vector<Vec4>& net, int order_u, int order_v, double ru, double rv,
                  const SamplingRule& rule, int& nu, int& nv);
 
