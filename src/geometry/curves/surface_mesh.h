@@ -25,8 +25,8 @@ struct TriangleMesh {
 
 struct MeshOptions {
   // Largest allowed distance between a flat triangle and the surface, in object units
-  // (bounded from the second differences of each Bezier patch, as GLU's object-space
-  // parametric error).
+  // (bounded from each Bezier patch's second differences and twist, GLU's object-space
+  // parametric error; for rational patches the bound is scaled by the weights' spread).
   double tolerance = 1e-3;
   int min_steps = 2;   // per knot span and direction
   int max_steps = 64;  // per knot span and direction
