@@ -105,8 +105,12 @@ void Interpreter::directive(const Token& hash) {
       std::string s = parse_string();
       fail(k, "#error: " + s);
     }
-    case Kw::k_default: parse_default(k); return;
-    case Kw::k_switch: do_switch(k); return;
+    case Kw::k_default:
+      parse_default(k);
+      return;
+    case Kw::k_switch:
+      do_switch(k);
+      return;
     case Kw::k_case:
     case Kw::k_range:
       // Reached while running a case: fall through it, as POV-Ray does.
@@ -114,7 +118,9 @@ void Interpreter::directive(const Token& hash) {
         fail(k, "#" + std::string(keyword_name(k.kw())) + " outside a #switch");
       case_matches(k.is(Kw::k_range), 0);
       return;
-    case Kw::k_break: do_break(k); return;
+    case Kw::k_break:
+      do_break(k);
+      return;
     case Kw::k_fopen:
     case Kw::k_fclose:
     case Kw::k_read:
@@ -259,7 +265,8 @@ void Interpreter::do_break(const Token& kw) {
       ++ifs;
       continue;
     }
-    if (it->kind == FrameKind::Switch || it->kind == FrameKind::While || it->kind == FrameKind::For) {
+    if (it->kind == FrameKind::Switch || it->kind == FrameKind::While ||
+        it->kind == FrameKind::For) {
       Token opener = it->at;
       frames_.resize(frames_.size() - ifs - 1);
       for (int i = 0; i <= ifs; ++i) skip_until(opener, false);

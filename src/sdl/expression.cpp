@@ -40,8 +40,10 @@ const char* value_type_name(ValueType t) {
       return "transform";
     case ValueType::Macro:
       return "macro";
-    case ValueType::Function: return "function";
-    case ValueType::ColorMap: return "color_map";
+    case ValueType::Function:
+      return "function";
+    case ValueType::ColorMap:
+      return "color_map";
   }
   return "?";
 }
@@ -434,9 +436,18 @@ Value Interpreter::parse_rvalue() {
     is_string = v && v->type == ValueType::String;
   } else if (t.kind == Tok::Keyword) {
     switch (t.kw()) {
-      case Kw::k_str: case Kw::k_concat: case Kw::k_chr: case Kw::k_substr: case Kw::k_strupr:
-      case Kw::k_strlwr: case Kw::k_vstr: case Kw::k_input_file_name: is_string = true; break;
-      default: break;
+      case Kw::k_str:
+      case Kw::k_concat:
+      case Kw::k_chr:
+      case Kw::k_substr:
+      case Kw::k_strupr:
+      case Kw::k_strlwr:
+      case Kw::k_vstr:
+      case Kw::k_input_file_name:
+        is_string = true;
+        break;
+      default:
+        break;
     }
   }
   if (is_string) return Value::string(parse_string());
@@ -479,9 +490,11 @@ Value Interpreter::parse_rvalue() {
         auto tr = std::make_shared<const scene::Transform>(parse_transform_block());
         return Value::of(ValueType::Transform, tr);
       }
-      case Kw::k_function: return parse_function(t);
+      case Kw::k_function:
+        return parse_function(t);
       case Kw::k_color_map:
-      case Kw::k_colour_map: return parse_color_map(t);
+      case Kw::k_colour_map:
+        return parse_color_map(t);
       case Kw::k_array:
       case Kw::k_spline:
       case Kw::k_normal:
@@ -513,16 +526,20 @@ Value Interpreter::parse_function(const Token& kw) {
     for (;;) {
       Token p = next();
       if (p.is(Sym::RParen)) break;
-      if (p.kind == Tok::Ident) f->params.push_back(p.index);
-      else if (!p.is(Kw::k_x) && !p.is(Kw::k_y) && !p.is(Kw::k_z) && !p.is(Kw::k_u) && !p.is(Kw::k_v))
+      if (p.kind == Tok::Ident)
+        f->params.push_back(p.index);
+      else if (!p.is(Kw::k_x) && !p.is(Kw::k_y) && !p.is(Kw::k_z) && !p.is(Kw::k_u) &&
+               !p.is(Kw::k_v))
         fail(p, "expected a parameter name, found " + describe(p));
       Token c = next();
       if (c.is(Sym::RParen)) break;
-      if (!c.is(Sym::Comma)) fail(c, "expected ',' or ')' in the parameter list, found " + describe(c));
+      if (!c.is(Sym::Comma))
+        fail(c, "expected ',' or ')' in the parameter list, found " + describe(c));
     }
   }
   Token open = next();
-  if (!open.is(Sym::LBrace)) fail(open, "expected '{' to start the function body, found " + describe(open));
+  if (!open.is(Sym::LBrace))
+    fail(open, "expected '{' to start the function body, found " + describe(open));
   f->file = open.file;
   f->begin = pos_.index - 1;
   skip_block(open, "");
@@ -546,7 +563,8 @@ Value Interpreter::parse_color_map(const Token& kw) {
     Token t = next();
     if (t.is(Sym::RBrace)) break;
     if (t.kind == Tok::End) fail(kw, "unclosed '{' (end of file reached before its '}')");
-    if (!t.is(Sym::LBracket)) fail(t, "expected '[' to start a colour map entry, found " + describe(t));
+    if (!t.is(Sym::LBracket))
+      fail(t, "expected '[' to start a colour map entry, found " + describe(t));
     double at = parse_float();
     accept(Sym::Comma);
     if (starts_float(peek())) {  // the old form [from, to colour colour]

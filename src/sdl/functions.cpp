@@ -619,8 +619,29 @@ bool builtin_value(Interpreter& in, const Token& t, Value& out) {
       return true;
     }
 
-    case Kw::k_rand:
-    case Kw::k_seed:
+    case Kw::k_seed: {
+      // A stream of POV-Ray 3.7's generator: state = state * 1812433253 + 12345 (mod 2^32),
+      // rand = state / (2^32 - 1); the seed is truncated to an integer. Matches POV-Ray's
+      // sequence to every printed digit (tests/sdl/oracle/random.pov).
+      a.open();
+      double v = a.f();
+      a.close();
+      in.random_streams_.push_back(static_cast<uint32_t>(static_cast<int64_t>(v)));
+      out = Value::number(double(in.random_streams_.size() - 1));
+      return true;
+    }
+    case Kw::k_rand: {
+      a.open();
+      Token at = in.peek();
+      double v = a.f();
+      a.close();
+      if (v < 0 || v >= double(in.random_streams_.size()) || v != std::floor(v))
+        in.fail(at, "rand needs a random stream made by seed()");
+      uint32_t& st = in.random_streams_[static_cast<size_t>(v)];
+      st = st * 1812433253u + 12345u;
+      out = Value::number(double(st) / 4294967295.0);
+      return true;
+    }
     case Kw::k_trace:
     case Kw::k_inside:
     case Kw::k_min_extent:

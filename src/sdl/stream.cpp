@@ -235,8 +235,8 @@ bool Interpreter::end_of_file(const Token& eof) {
       default: {
         const char* what = f.kind == FrameKind::While    ? "#while"
                            : f.kind == FrameKind::Switch ? "#switch"
-                           : f.kind == FrameKind::For ? "#for"
-                                                      : "#if";
+                           : f.kind == FrameKind::For    ? "#for"
+                                                         : "#if";
         fail(f.at, std::string(what) + " has no matching #end before the end of the file");
       }
     }

@@ -46,7 +46,9 @@ TEST_P(Oracle, DebugOutputMatchesPovRay) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Sdl, Oracle, ::testing::Values("expressions", "colors", "directives", "switch"));
+INSTANTIATE_TEST_SUITE_P(Sdl, Oracle,
+                         ::testing::Values("expressions", "colors", "directives", "switch",
+                                           "random"));
 
 }  // namespace
 }  // namespace strale::sdl::test
