@@ -54,12 +54,21 @@ class Builder {
 
   void check_finish(const scene::Finish& f) {
     if (f.crand != 0) warn_once("finish crand");
+    if (f.reflection_exponent != 1) warn_once("reflection exponent");
+  }
+  void check_interior(const scene::Interior& i) {
+    if (i.fade_distance > 0 || i.fade_power > 0) warn_once("interior fade_distance/fade_power");
+    if (i.caustics != 0) warn_once("interior caustics");
+    if (i.dispersion != 1) warn_once("interior dispersion");
   }
 
   ShapePtr make(const scene::Object& obj, const Transform& parent, const shading::Material* mat,
                 const scene::Interior* interior) {
     Transform world = obj.transform.then(parent);
-    if (obj.interior) interior = obj.interior.get();
+    if (obj.interior) {
+      interior = obj.interior.get();
+      check_interior(*interior);
+    }
     if (obj.texture) {
       mat = material(obj.texture.get(), interior, world);
     } else if (obj.interior && mat) {
