@@ -17,7 +17,8 @@ BBox transform_bounds(const BBox& b, const math::Transform& t) {
 }
 
 Transformed::Transformed(std::unique_ptr<Shape> child, const math::Transform& transform)
-    : Shape(ShapeKind::Transformed), child_(std::move(child)), transform_(transform) {
+    // Counted in statistics as the shape it wraps, as POV-Ray reports a rotated box as a box.
+    : Shape(child->kind()), child_(std::move(child)), transform_(transform) {
   bounds_ = transform_bounds(child_->bounds(), transform_);
 }
 
