@@ -71,6 +71,8 @@ class Builder {
     }
     if (obj.texture) {
       mat = material(obj.texture.get(), interior, world);
+    } else if (obj.interior && !mat) {
+      mat = material(nullptr, interior, world);  // default texture, own interior
     } else if (obj.interior && mat) {
       // Same surface as the parent, own interior.
       auto m = std::make_unique<shading::Material>(*mat);
