@@ -135,6 +135,11 @@ void Interpreter::directive(const Token& hash) {
 
 void Interpreter::do_declare(const Token& kw, bool local) {
   Token n = raw_next();
+  if (n.is(Kw::k_deprecated)) {  // #declare deprecated [once] "message" Name = ...
+    if (peek_raw().is(Kw::k_once)) raw_next();
+    parse_string();
+    n = raw_next();
+  }
   if (n.kind == Tok::Keyword)
     fail(n, "cannot declare '" + std::string(keyword_name(n.kw())) + "': it is a reserved word");
   if (n.kind != Tok::Ident) fail(n, "expected an identifier to declare, found " + describe(n));

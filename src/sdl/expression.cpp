@@ -44,6 +44,8 @@ const char* value_type_name(ValueType t) {
       return "function";
     case ValueType::ColorMap:
       return "color_map";
+    case ValueType::Material:
+      return "material";
   }
   return "?";
 }
@@ -164,6 +166,20 @@ struct Evaluator {
         in.unget();
         return l;
       }
+      if (l.type == ValueType::String) {
+        Value r = additive();
+        if (r.type != ValueType::String)
+          in.fail(t, "cannot compare a string with a " + std::string(value_type_name(r.type)));
+        int c = l.str().compare(r.str());
+        bool res = op == 0   ? c < 0
+                   : op == 1 ? c <= 0
+                   : op == 2 ? c == 0
+                   : op == 3 ? c != 0
+                   : op == 4 ? c >= 0
+                             : c > 0;
+        l = Value::number(res ? 1.0 : 0.0);
+        continue;
+      }
       need_numeric(l, t, "comparison");
       Value r = need_numeric(additive(), t, "comparison");
       promote(l, r);
@@ -268,8 +284,11 @@ struct Evaluator {
       c[n++] = e.v[0];
       Token t = in.next();
       if (t.is(Sym::Greater)) break;
-      if (!t.is(Sym::Comma))
-        in.fail(t, "expected ',' or '>' in the vector, found " + in.describe(t));
+      if (!t.is(Sym::Comma)) {  // POV-Ray lets the commas go when the components are clear
+        in.unget();
+        if (!in.starts_float(t) && t.kind != Tok::Ident)
+          in.fail(t, "expected ',' or '>' in the vector, found " + in.describe(t));
+      }
     }
     if (n < 2) in.fail(open, "a vector needs at least 2 components");
     return make_vector(n, c);
@@ -495,10 +514,11 @@ Value Interpreter::parse_rvalue() {
       case Kw::k_color_map:
       case Kw::k_colour_map:
         return parse_color_map(t);
+      case Kw::k_material:
+        return Value::of(ValueType::Material, parse_material(t));
       case Kw::k_array:
       case Kw::k_spline:
       case Kw::k_normal:
-      case Kw::k_material:
       case Kw::k_media:
       case Kw::k_density:
       case Kw::k_pigment_map:

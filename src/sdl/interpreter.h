@@ -110,6 +110,7 @@ class Interpreter {
   std::shared_ptr<const scene::Finish> parse_finish(const Token& open);
   scene::TexturePtr parse_texture(const Token& open);
   std::shared_ptr<const scene::Interior> parse_interior(const Token& open);
+  std::shared_ptr<const MaterialValue> parse_material(const Token& open);
   void skip_block(const Token& open, const std::string& what);  // records an unsupported feature
   void parse_object_mods(scene::Object& o, const Token& kw);
   std::shared_ptr<scene::Texture> own_texture(scene::Object& o);

@@ -114,8 +114,17 @@ void Interpreter::parse_object_mods(scene::Object& o, const Token& kw) {
       case Kw::k_interior:
         o.interior = parse_interior(t);
         break;
+      case Kw::k_material: {
+        auto m = parse_material(t);
+        if (m->texture) {
+          auto tex = std::make_shared<scene::Texture>(*m->texture);
+          tex->transform = tex->transform.then(o.transform.inverse());
+          o.texture = tex;
+        }
+        if (m->interior) o.interior = m->interior;
+        break;
+      }
       case Kw::k_normal:
-      case Kw::k_material:
       case Kw::k_interior_texture:
       case Kw::k_photons:
       case Kw::k_radiosity: {

@@ -182,7 +182,15 @@ scene::PigmentPtr Interpreter::parse_pigment(const Token& kw) {
         case Kw::k_colour_map:
         case Kw::k_pigment_map:
         case Kw::k_noise_generator:
-          not_supported(t, "'" + std::string(keyword_name(t.kw())) + "' in a pigment");
+        case Kw::k_ramp_wave:
+        case Kw::k_triangle_wave:
+        case Kw::k_sine_wave:
+        case Kw::k_scallop_wave:
+        case Kw::k_cubic_wave:
+        case Kw::k_poly_wave:
+          p->pattern = scene::PatternKind::Unsupported;
+          skip_block(kw, "pigment modifier '" + std::string(keyword_name(t.kw())) + "'");
+          return p;
         default:
           break;
       }
@@ -392,6 +400,39 @@ std::shared_ptr<const scene::Interior> Interpreter::parse_interior(const Token& 
     }
   }
   return in;
+}
+
+std::shared_ptr<const MaterialValue> Interpreter::parse_material(const Token& kw) {
+  expect_lbrace("material");
+  NestGuard guard(*this, kw);
+  auto m = std::make_shared<MaterialValue>();
+  take_identifier(*this, ValueType::Material, m);
+  for (;;) {
+    Token t = next();
+    if (t.is(Sym::RBrace)) break;
+    if (t.kind == Tok::End) fail(kw, "unclosed '{' (end of file reached before its '}')");
+    scene::Transform tr;
+    if (try_transform(t, tr)) {
+      if (m->texture && m->texture->pigment) {
+        auto tex = std::make_shared<scene::Texture>(*m->texture);
+        auto p = std::make_shared<scene::Pigment>(*tex->pigment);
+        p->transform = p->transform.then(tr);
+        tex->pigment = p;
+        m->texture = tex;
+      }
+      continue;
+    }
+    if (t.is(Kw::k_texture)) {
+      if (m->texture) note_unsupported(t, "layered textures (only the last texture is used)");
+      m->texture = parse_texture(t);
+    } else if (t.is(Kw::k_interior)) {
+      m->interior = parse_interior(t);
+    } else {
+      fail(t,
+           "expected texture, interior or a transformation in material { }, found " + describe(t));
+    }
+  }
+  return m;
 }
 
 // #default { ... } and default { ... }: later textures start from these components.

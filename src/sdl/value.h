@@ -27,7 +27,8 @@ enum class ValueType : uint8_t {
   Transform,
   Macro,
   Function,
-  ColorMap
+  ColorMap,
+  Material
 };
 
 const char* value_type_name(ValueType t);
@@ -53,6 +54,12 @@ struct ColorMap {
   std::vector<std::pair<double, scene::Color>> entries;
 };
 
+// material { texture { } interior { } }
+struct MaterialValue {
+  scene::TexturePtr texture;
+  std::shared_ptr<const scene::Interior> interior;
+};
+
 // The camera as the language builds it: the description's camera plus what later items need.
 struct CameraState {
   scene::Camera camera;
@@ -67,7 +74,8 @@ using ValueRef =
                  std::shared_ptr<const scene::Finish>, scene::TexturePtr,
                  std::shared_ptr<const scene::Interior>, std::shared_ptr<const CameraState>,
                  std::shared_ptr<const scene::Transform>, std::shared_ptr<const Macro>,
-                 std::shared_ptr<const FunctionDef>, std::shared_ptr<const ColorMap>>;
+                 std::shared_ptr<const FunctionDef>, std::shared_ptr<const ColorMap>,
+                 std::shared_ptr<const MaterialValue>>;
 
 struct Value {
   ValueType type = ValueType::None;
