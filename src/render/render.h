@@ -26,9 +26,12 @@ struct RenderOptions {
   // POV-Ray 3.7's default for PNG output.
   double display_gamma = 2.2;
   std::optional<double> file_gamma;
-  bool output_alpha = false;                                    // +UA
-  std::function<void(int rows_done, int rows_total)> progress;  // any thread; serialised inside
-  std::function<void(const std::string&)> warning;              // one line per unsupported feature
+  bool output_alpha = false;  // +UA
+  // Called once per finished row, from any thread, serialised inside. With antialiasing the
+  // frame takes two passes (one ray per pixel, then the supersampling of flagged pixels), so
+  // rows_total is twice the region's rows.
+  std::function<void(int rows_done, int rows_total)> progress;
+  std::function<void(const std::string&)> warning;  // one line per unsupported feature
 };
 
 struct RenderStats {
