@@ -1,4 +1,4 @@
-// Limit positions and normals of subdivision surfaces, and triangle lists for renderers.
+// Limit positions, normals and tangents of subdivision surfaces; triangle lists for renderers.
 #pragma once
 
 #include <array>
@@ -19,9 +19,10 @@ struct LimitSurface {
 
 // Limit position, normal and tangent of every vertex. The rule of each vertex is that of its
 // current sharpness (boundaries are infinitely sharp); a crease's normal is that of the side
-// counter-clockwise from its first sharp edge. For Catmull-Clark on a mesh that is not all
-// quads, or Loop at a vertex whose formula needs it, the masks are applied after one step,
-// whose vertex points keep the parent's indices.
+// counter-clockwise from its first sharp edge, a corner's the area-weighted normal of its
+// ring. For Catmull-Clark on a mesh that is not all quads the masks are applied after one
+// step, whose vertex points keep the parent's indices. Loop needs a triangle mesh (throws
+// MeshError otherwise).
 LimitSurface limit_surface(const Mesh& mesh, const SubdivisionOptions& options);
 
 // Moves every vertex to its limit position (topology unchanged).
