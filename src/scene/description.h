@@ -112,7 +112,10 @@ struct Csg {
 
 // A feature that the language accepts but no renderer draws yet: the creation step warns once
 // naming it and where it is used.
-struct Unsupported { std::string what; };
+struct Unsupported {
+  std::string what;
+  std::vector<double> params;  // the numbers written, where the SDL reads them (torus, poly, ...)
+};
 
 using Shape = std::variant<Sphere, Plane, Box, Cylinder, Cone, Disc, Triangle, SmoothTriangle,
                            Polygon, Csg, Unsupported>;

@@ -166,6 +166,7 @@ class Interpreter {
   std::string scene_dir_;
   std::unordered_set<const scene::Object*> unsplit_;
   std::vector<scene::ObjectPtr> keep_alive_;
+  std::unordered_map<const scene::Object*, int> text_glyphs_;  // text objects: characters
   std::vector<uint32_t> random_streams_;  // seed() streams, indexed by the float seed() returns
   std::shared_ptr<const scene::Texture>
       default_texture_;  // set by #default; null: POV-Ray's  // bounded/clipped: counted whole in

@@ -114,8 +114,13 @@ Bounds shape_bounds(const scene::Object& o) {
             }
             first = false;
           }
-        } else {
-          b.add(Vec3(0, 0, 0));  // not drawn yet: counted as a finite object
+        } else if constexpr (std::is_same_v<T, scene::Unsupported>) {
+          // Not drawn yet. Polynomial surfaces are unbounded in POV-Ray; the rest are finite.
+          if (s.what == "poly" || s.what == "cubic" || s.what == "quartic" || s.what == "quadric" ||
+              s.what == "polynomial")
+            b = infinite();
+          else
+            b.add(Vec3(0, 0, 0));
         }
       },
       o.shape);
@@ -149,32 +154,42 @@ Bounds bounds_of(const scene::Object& o) {
   return transformed(object_bounds(o), o.transform);
 }
 
-void count(const scene::Object& o, const scene::Transform& outer,
-           const std::unordered_set<const scene::Object*>& unsplit, scene::Stats& stats) {
-  scene::Transform t = o.transform.then(outer);
-  if (const auto* c = std::get_if<scene::Csg>(&o.shape)) {
-    if (c->kind == scene::CsgKind::Union && !o.inverse && !unsplit.count(&o)) {
-      for (const auto& child : c->children) count(*child, t, unsplit, stats);
+struct Counter {
+  const std::unordered_set<const scene::Object*>& unsplit;
+  const std::unordered_map<const scene::Object*, int>& glyphs;
+  scene::Stats& stats;
+
+  void count(const scene::Object& o, const scene::Transform& outer) {
+    scene::Transform t = o.transform.then(outer);
+    if (const auto* c = std::get_if<scene::Csg>(&o.shape)) {
+      if (c->kind == scene::CsgKind::Union && !o.inverse && !unsplit.count(&o)) {
+        for (const auto& child : c->children) count(*child, t);
+        return;
+      }
+    }
+    if (auto g = glyphs.find(&o); g != glyphs.end() && !unsplit.count(&o)) {
+      stats.finite_objects += g->second;  // a text object is a union of its characters
       return;
     }
+    Bounds b = transformed(object_bounds(o), t);
+    bool inf = b.infinite;
+    if (!inf && !b.empty()) {
+      Vec3 d = b.hi - b.lo;
+      inf = !(d.x * d.y * d.z <= kMaxFiniteVolume);
+    }
+    if (inf)
+      ++stats.infinite_objects;
+    else
+      ++stats.finite_objects;
   }
-  Bounds b = transformed(object_bounds(o), t);
-  bool inf = b.infinite;
-  if (!inf && !b.empty()) {
-    Vec3 d = b.hi - b.lo;
-    inf = !(d.x * d.y * d.z <= kMaxFiniteVolume);
-  }
-  if (inf)
-    ++stats.infinite_objects;
-  else
-    ++stats.finite_objects;
-}
+};
 
 }  // namespace
 
 void count_object(const scene::Object& obj, const std::unordered_set<const scene::Object*>& unsplit,
+                  const std::unordered_map<const scene::Object*, int>& glyphs,
                   scene::Stats& stats) {
-  count(obj, scene::Transform(), unsplit, stats);
+  Counter{unsplit, glyphs, stats}.count(obj, scene::Transform());
 }
 
 scene::Light transformed(const scene::Light& l, const scene::Transform& t) {
