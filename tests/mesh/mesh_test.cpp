@@ -56,6 +56,11 @@ TEST(Mesh, AdjacencyOfAGridWithAHole) {
   EXPECT_TRUE(m.is_boundary_vertex(5));
   EXPECT_NE(m.find_edge(0, 1), kNone);
   EXPECT_EQ(m.find_edge(0, 5), kNone);
+  Mesh k = m;
+  EXPECT_TRUE(k.set_crease(1, 0, 2.5f));
+  EXPECT_EQ(k.edge_sharpness(k.find_edge(0, 1)), 2.5f);
+  EXPECT_FALSE(k.set_crease(0, 5, 1.0f));
+  EXPECT_FALSE(k.set_crease(0, 99, 1.0f));
 }
 
 TEST(Mesh, RejectsWhatItCannotRepresent) {

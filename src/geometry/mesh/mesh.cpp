@@ -208,6 +208,14 @@ void Mesh::set_vertex_sharpness(Index v, float s) {
   vert_sharp_[v] = s < 0 ? 0.0f : s;
 }
 
+bool Mesh::set_crease(Index a, Index b, float s) {
+  if (a >= num_vertices() || b >= num_vertices()) return false;
+  const Index e = find_edge(a, b);
+  if (e == kNone) return false;
+  set_edge_sharpness(e, s);
+  return true;
+}
+
 std::size_t Mesh::boundary_loops() const {
   const Index nh = Index(num_halfedges());
   std::vector<char> done(nh, 0);

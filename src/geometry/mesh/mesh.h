@@ -106,6 +106,8 @@ class Mesh {
   float vertex_sharpness(Index v) const { return vert_sharp_.empty() ? 0.0f : vert_sharp_[v]; }
   void set_edge_sharpness(Index e, float s);
   void set_vertex_sharpness(Index v, float s);
+  // Sharpness of the edge joining a and b; false (and nothing set) if there is none.
+  bool set_crease(Index a, Index b, float s);
   bool has_creases() const { return !edge_sharp_.empty() || !vert_sharp_.empty(); }
   const std::vector<float>& edge_sharpness_array() const { return edge_sharp_; }
   const std::vector<float>& vertex_sharpness_array() const { return vert_sharp_; }
