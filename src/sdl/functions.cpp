@@ -22,13 +22,16 @@ struct Args {
   const Token& fn;
   bool first = true;
 
-  void open() {
-    in.expect(Sym::LParen, ("after '" + std::string(keyword_name(fn.kw())) + "'").c_str());
+  // Messages are built only on failure: these run for every call in a parse-heavy scene.
+  void need(Sym sym, const char* what) {
+    Token t = in.next();
+    if (!t.is(sym))
+      in.fail(t, std::string(what) + " '" + std::string(keyword_name(fn.kw())) + "', found " +
+                     in.describe(t));
   }
+  void open() { need(Sym::LParen, "expected '(' after"); }
   void comma() {
-    if (!first)
-      in.expect(Sym::Comma,
-                ("between the arguments of '" + std::string(keyword_name(fn.kw())) + "'").c_str());
+    if (!first) need(Sym::Comma, "expected ',' between the arguments of");
     first = false;
   }
   double f() {
@@ -51,10 +54,7 @@ struct Args {
     comma();
     return in.parse_string();
   }
-  void close() {
-    in.expect(Sym::RParen,
-              ("to end the arguments of '" + std::string(keyword_name(fn.kw())) + "'").c_str());
-  }
+  void close() { need(Sym::RParen, "expected ')' to end the arguments of"); }
 };
 
 Value vec_value(const scene::Vec3& v) {

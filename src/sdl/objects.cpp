@@ -216,7 +216,8 @@ void Interpreter::parse_clip_or_bound(scene::Object& o, const Token& kw, bool cl
 
 Value Interpreter::parse_object(const Token& kw) {
   if (kw.is(Kw::k_light_source)) return parse_light(kw);
-  expect_lbrace(std::string(keyword_name(kw.kw())).c_str());
+  if (Token t = next(); !t.is(Sym::LBrace))
+    fail(t, "expected '{' after " + std::string(keyword_name(kw.kw())) + ", found " + describe(t));
   NestGuard guard(*this, kw);
   auto o = std::make_shared<scene::Object>();
   o->where = where(kw);

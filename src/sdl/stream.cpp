@@ -312,7 +312,8 @@ void Interpreter::invoke_macro(const Token& name, const std::shared_ptr<const Ma
   if (macro_depth_ >= 1000)
     fail(name, "macro '" + ident_name(name) +
                    "' nested more than 1000 calls deep (unbounded recursion?)");
-  expect(Sym::LParen, ("after macro name '" + ident_name(name) + "'").c_str());
+  if (Token t = next(); !t.is(Sym::LParen))
+    fail(t, "expected '(' after macro name '" + ident_name(name) + "', found " + describe(t));
   std::unordered_map<int, Value> args;
   size_t n = m->params.size();
   for (size_t i = 0; i < n; ++i) {
