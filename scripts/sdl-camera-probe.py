@@ -1,59 +1,81 @@
 #!/usr/bin/env python3
-# Measures POV-Ray's primary-ray directions for a camera: renders a 3x3 image from inside a big
-# sphere whose colour encodes the hit direction, once per axis, and prints the normalised
-# directions of the centre, right-middle and top-middle pixels.
-import subprocess, sys, os, tempfile
-cam = sys.argv[1]
+"""Measures POV-Ray 3.7's primary rays for a camera, to check Strale's camera rules.
+
+Usage: scripts/sdl-camera-probe.py "location <1,1,-7> look_at 0 angle 56" [sdl_dump]
+
+POV-Ray renders a 3x3 image from inside a huge sphere (centred on the camera) whose colour
+encodes the hit direction, once per axis, with 16-bit linear output; the rays of the centre,
+right-middle and top-middle pixels (image points (0,0), (1/3,0), (0,1/3)) are printed. When the
+path of build-*/tests/sdl/sdl_dump is given, Strale's rays for the same camera are printed too.
+The results are the expectations in tests/sdl/camera_test.cpp. Perspective cameras only.
+"""
+import math
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
 W = 3
-def render(axis):
-    d = tempfile.mkdtemp()
-    pov = os.path.join(d, "m.pov")
-    L = "CamLoc"
-    open(pov, "w").write((f"""global_settings {{ assumed_gamma 1 }}
-#declare Cam = camera {{ {cam} }}
-camera {{ Cam }}
-sphere {{ 0, 1e4 inverse pigment {{ function {{ {axis}/1e4*0.5+0.5 }} color_map {{ [0 rgb 0] [1 rgb 1] }} }} finish {{ ambient 1 diffuse 0 }} translate LOCATION }}
-""").replace("LOCATION", os.environ.get("CAMLOC", "<0,0,0>")))
-    # the location must be known: pass it as a declare
-    loc = os.environ.get("CAMLOC", "<0,0,0>")
-    subprocess.run(["povray", "+I" + pov, "+O" + d + "/m.ppm", "+FP16", "-D", f"+W{W}", f"+H{W}", "-GA",
-                    "File_Gamma=1.0"] , capture_output=True)
-    data = open(d + "/m.ppm", "rb").read()
-    # skip header: P6, comments, dims, maxval
-    parts = []
-    i = 0
-    while len(parts) < 4:
-        while data[i:i+1].isspace(): i += 1
-        if data[i:i+1] == b"#":
-            while data[i:i+1] != b"\n": i += 1
+PIXELS = [("centre", (1, 1), (0, 0)), ("right", (1, 2), (1 / 3, 0)), ("top", (0, 1), (0, 1 / 3))]
+
+
+def render_axis(cam, loc, axis, work):
+    pov = os.path.join(work, "probe.pov")
+    with open(pov, "w") as f:
+        f.write(f"""global_settings {{ assumed_gamma 1 }}
+camera {{ {cam} }}
+sphere {{ 0, 1e4 inverse
+  pigment {{ function {{ {axis} / 1e4 * 0.5 + 0.5 }} color_map {{ [0 rgb 0] [1 rgb 1] }} }}
+  finish {{ ambient 1 diffuse 0 }} translate {loc} }}
+""")
+    subprocess.run(["povray", "+Iprobe.pov", "+Oprobe.ppm", "+FP16", "-D", f"+W{W}", f"+H{W}",
+                    "File_Gamma=1.0"], cwd=work, capture_output=True, check=True)
+    data = open(os.path.join(work, "probe.ppm"), "rb").read()
+    fields, i = [], 0
+    while len(fields) < 4:  # P6, width, height, maxval, skipping comments
+        while data[i:i + 1].isspace():
+            i += 1
+        if data[i:i + 1] == b"#":
+            i = data.index(b"\n", i)
             continue
         j = i
-        while not data[j:j+1].isspace(): j += 1
-        parts.append(data[i:j]); i = j
-    i += 1
-    px = data[i:]
-    vals = []
-    for k in range(W * W):
-        v = (px[k*6] << 8 | px[k*6+1]) / 65535.0
-        vals.append(v * 2 - 1)
-    return vals
-X, Y, Z = render("x"), render("y"), render("z")
-def at(r, c): k = r * W + c; return (X[k], Y[k], Z[k])
-for name, (r, c) in [("centre", (1, 1)), ("right", (1, 2)), ("top", (0, 1))]:
-    print(name, "%.4f %.4f %.4f" % at(r, c))
-# Strale's prediction from sdl_dump
-import math
-d = tempfile.mkdtemp()
-open(d + "/c.pov", "w").write("camera { " + cam + " }\n")
-out = subprocess.run(["/work/main/build-sdl/tests/sdl/sdl_dump", d + "/c.pov"], capture_output=True, text=True).stdout
-vec = {}
-for line in out.splitlines():
-    p = line.split()
-    if p and p[0] in ("location", "direction", "up", "right"):
-        vec[p[0]] = [float(t.strip("<>,")) for t in p[1:4]]
-def norm(v):
-    l = math.sqrt(sum(c * c for c in v)); return [c / l for c in v]
-D, U, R = vec["direction"], vec["up"], vec["right"]
-for name, (u, v) in [("centre", (0, 0)), ("right", (1 / 3, 0)), ("top", (0, 1 / 3))]:
-    ray = norm([D[i] + u * R[i] + v * U[i] for i in range(3)])
-    print("strale", name, "%.4f %.4f %.4f" % tuple(ray))
+        while not data[j:j + 1].isspace():
+            j += 1
+        fields.append(data[i:j])
+        i = j
+    px = data[i + 1:]
+    return [((px[k * 6] << 8 | px[k * 6 + 1]) / 65535.0) * 2 - 1 for k in range(W * W)]
+
+
+def normalize(v):
+    n = math.sqrt(sum(c * c for c in v))
+    return [c / n for c in v]
+
+
+def main():
+    cam = sys.argv[1]
+    m = re.search(r"location\s*(<[^>]*>)", cam)
+    loc = m.group(1) if m else "<0,0,0>"
+    with tempfile.TemporaryDirectory() as work:
+        xyz = [render_axis(cam, loc, a, work) for a in "xyz"]
+        for name, (r, c), _ in PIXELS:
+            k = r * W + c
+            print("povray", name, "%.4f %.4f %.4f" % (xyz[0][k], xyz[1][k], xyz[2][k]))
+        if len(sys.argv) > 2:
+            scene = os.path.join(work, "c.pov")
+            open(scene, "w").write("camera { " + cam + " }\n")
+            out = subprocess.run([sys.argv[2], scene], capture_output=True, text=True).stdout
+            vec = {}
+            for line in out.splitlines():
+                p = line.split()
+                if p and p[0] in ("direction", "up", "right"):
+                    vec[p[0]] = [float(t.strip("<>,")) for t in p[1:4]]
+            d, u, rr = vec["direction"], vec["up"], vec["right"]
+            for name, _, (pu, pv) in PIXELS:
+                ray = normalize([d[i] + pu * rr[i] + pv * u[i] for i in range(3)])
+                print("strale", name, "%.4f %.4f %.4f" % tuple(ray))
+
+
+if __name__ == "__main__":
+    main()
