@@ -17,14 +17,10 @@ void cc_topology(const Mesh& m, const Nav& nav, Mesh& c) {
   const Index* hvert = m.corner_vertices().data();
   const auto& edge_he = MeshAccess::edge_he(m);
 
-  auto& fb = MeshAccess::face_begin(c);
   auto& cv = MeshAccess::he_vert(c);
-  auto& cf = MeshAccess::he_face(c);
   auto& ct = MeshAccess::he_twin(c);
   auto& ce = MeshAccess::he_edge(c);
-  fb.resize(std::size_t(nh) + 1);
   cv.resize(4 * std::size_t(nh));
-  cf.resize(4 * std::size_t(nh));
   ct.resize(4 * std::size_t(nh));
   ce.resize(4 * std::size_t(nh));
   const Index eoff = nv, foff = nv + ne;
@@ -32,12 +28,10 @@ void cc_topology(const Mesh& m, const Nav& nav, Mesh& c) {
     const Index p = nav.prev(h), n = nav.next(h);
     const Index eh = hedge[h], ep = hedge[p];
     const Index b = 4 * h;
-    fb[h] = b;
     cv[b + 0] = hvert[h];
     cv[b + 1] = eoff + eh;
     cv[b + 2] = foff + nav.face(h);
     cv[b + 3] = eoff + ep;
-    cf[b + 0] = cf[b + 1] = cf[b + 2] = cf[b + 3] = h;
     const Index t = twin[h], q = twin[p];
     ct[b + 0] = t == kNone ? kNone : 4 * nav.next(t) + 3;
     ct[b + 1] = 4 * n + 2;
@@ -49,7 +43,6 @@ void cc_topology(const Mesh& m, const Nav& nav, Mesh& c) {
     ce[b + 2] = 2 * ne + p;
     ce[b + 3] = 2 * ep + (edge_he[ep] == p ? 1 : 0);
   }
-  fb[nh] = 4 * nh;
 
   auto& ceh = MeshAccess::edge_he(c);
   ceh.resize(2 * std::size_t(ne) + nh);

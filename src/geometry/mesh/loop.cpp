@@ -35,23 +35,15 @@ void loop_topology(const Mesh& m, Mesh& c) {
   const auto& edge_he = MeshAccess::edge_he(m);
   const TriNav nav;
 
-  auto& fb = MeshAccess::face_begin(c);
   auto& cv = MeshAccess::he_vert(c);
-  auto& cf = MeshAccess::he_face(c);
   auto& ct = MeshAccess::he_twin(c);
   auto& ce = MeshAccess::he_edge(c);
   const std::size_t nch = 12 * std::size_t(nf);
-  fb.resize(4 * std::size_t(nf) + 1);
   cv.resize(nch);
-  cf.resize(nch);
   ct.resize(nch);
   ce.resize(nch);
   for (Index f = 0; f < nf; ++f) {
     const Index b = 12 * f;
-    for (Index i = 0; i < 4; ++i) {
-      fb[4 * f + i] = b + 3 * i;
-      cf[b + 3 * i] = cf[b + 3 * i + 1] = cf[b + 3 * i + 2] = 4 * f + i;
-    }
     for (Index i = 0; i < 3; ++i) {
       const Index h = 3 * f + i, p = nav.prev(h);
       const Index eh = hedge[h], ep = hedge[p];
@@ -72,7 +64,6 @@ void loop_topology(const Mesh& m, Mesh& c) {
       ce[b + 9 + i] = 2 * ne + 3 * f + (i + 1) % 3;
     }
   }
-  fb[4 * nf] = Index(nch);
 
   auto& ceh = MeshAccess::edge_he(c);
   ceh.resize(2 * std::size_t(ne) + 3 * nf);

@@ -154,13 +154,16 @@ void Mesh::build_adjacency() {
 }
 
 void Mesh::finish_uniform_size() {
-  uniform_size_ = 0;
+  n_ = 0;
   const Index nf = Index(num_faces());
   if (nf == 0) return;
-  int n = int(face_size(0));
+  const Index n = face_size(0);
   for (Index f = 1; f < nf; ++f)
-    if (int(face_size(f)) != n) return;
-  uniform_size_ = n;
+    if (face_size(f) != n) return;
+  // Uniform: the per-face and per-half-edge face arrays follow from n.
+  n_ = n;
+  std::vector<Index>().swap(face_begin_);
+  std::vector<Index>().swap(he_face_);
 }
 
 int Mesh::valence(Index v) const {
@@ -245,7 +248,7 @@ MeshStats Mesh::stats() const {
 
 Vec3 Mesh::face_normal(Index f) const {
   Vec3 n;
-  const Index b = face_begin_[f], e = face_begin_[f + 1];
+  const Index b = face_begin(f), e = b + face_size(f);
   for (Index h = b; h < e; ++h) {
     const Vec3& p = pos_[he_vert_[h]];
     const Vec3& q = pos_[he_vert_[h + 1 == e ? b : h + 1]];

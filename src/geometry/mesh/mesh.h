@@ -51,7 +51,10 @@ class Mesh {
   static Mesh from_faces(std::vector<Vec3> positions, const std::vector<std::vector<Index>>& faces);
 
   std::size_t num_vertices() const { return pos_.size(); }
-  std::size_t num_faces() const { return face_begin_.empty() ? 0 : face_begin_.size() - 1; }
+  std::size_t num_faces() const {
+    if (n_) return he_vert_.size() / n_;
+    return face_begin_.empty() ? 0 : face_begin_.size() - 1;
+  }
   std::size_t num_edges() const { return edge_he_.size(); }
   std::size_t num_halfedges() const { return he_vert_.size(); }
 
@@ -59,25 +62,26 @@ class Mesh {
   std::vector<Vec3>& positions() { return pos_; }
   const Vec3& position(Index v) const { return pos_[v]; }
 
-  Index face_begin(Index f) const { return face_begin_[f]; }
-  Index face_size(Index f) const { return face_begin_[f + 1] - face_begin_[f]; }
+  Index face_begin(Index f) const { return n_ ? f * n_ : face_begin_[f]; }
+  Index face_size(Index f) const { return n_ ? n_ : face_begin_[f + 1] - face_begin_[f]; }
   std::span<const Index> face_vertices(Index f) const {
-    return {he_vert_.data() + face_begin_[f], face_size(f)};
+    return {he_vert_.data() + face_begin(f), face_size(f)};
   }
-  // All faces' vertices concatenated, and the per-face start offsets (num_faces()+1 entries).
+  // All faces' vertices concatenated (face f's start at face_begin(f)).
   const std::vector<Index>& corner_vertices() const { return he_vert_; }
-  const std::vector<Index>& face_offsets() const { return face_begin_; }
 
   Index origin(Index h) const { return he_vert_[h]; }
   Index dest(Index h) const { return he_vert_[next(h)]; }
-  Index face_of(Index h) const { return he_face_[h]; }
+  Index face_of(Index h) const { return n_ ? h / n_ : he_face_[h]; }
   Index twin(Index h) const { return he_twin_[h]; }
   Index edge_of(Index h) const { return he_edge_[h]; }
   Index next(Index h) const {
+    if (n_) return (h + 1) % n_ == 0 ? h + 1 - n_ : h + 1;
     Index f = he_face_[h];
     return h + 1 == face_begin_[f + 1] ? face_begin_[f] : h + 1;
   }
   Index prev(Index h) const {
+    if (n_) return h % n_ == 0 ? h + n_ - 1 : h - 1;
     Index f = he_face_[h];
     return h == face_begin_[f] ? face_begin_[f + 1] - 1 : h - 1;
   }
@@ -98,8 +102,8 @@ class Mesh {
   // The edge joining a and b, or kNone.
   Index find_edge(Index a, Index b) const;
 
-  bool all_quads() const { return uniform_size_ == 4; }
-  bool all_triangles() const { return uniform_size_ == 3; }
+  bool all_quads() const { return n_ == 4; }
+  bool all_triangles() const { return n_ == 3; }
 
   // Crease sharpness: 0 smooth, >= kInfiniteSharpness infinitely sharp, between: semi-sharp.
   float edge_sharpness(Index e) const { return edge_sharp_.empty() ? 0.0f : edge_sharp_[e]; }
@@ -125,20 +129,20 @@ class Mesh {
   void finish_uniform_size();
 
   std::vector<Vec3> pos_;
-  std::vector<Index> face_begin_;  // num_faces + 1
-  std::vector<Index> he_vert_, he_face_, he_twin_, he_edge_;
+  // Face starts (num_faces + 1) and the face of each half-edge: empty, and implied by n_,
+  // when all faces have n_ vertices, as every subdivided mesh has.
+  std::vector<Index> face_begin_, he_face_;
+  std::vector<Index> he_vert_, he_twin_, he_edge_;
   std::vector<Index> edge_he_;
   std::vector<Index> vert_he_;
   std::vector<float> edge_sharp_, vert_sharp_;  // empty when all zero
-  int uniform_size_ = 0;                        // size shared by every face, 0 if mixed
+  Index n_ = 0;                                 // size shared by every face, 0 if mixed
 };
 
 // Access to the raw arrays for code that builds meshes whose adjacency it already knows.
 struct MeshAccess {
   static std::vector<Vec3>& pos(Mesh& m) { return m.pos_; }
-  static std::vector<Index>& face_begin(Mesh& m) { return m.face_begin_; }
   static std::vector<Index>& he_vert(Mesh& m) { return m.he_vert_; }
-  static std::vector<Index>& he_face(Mesh& m) { return m.he_face_; }
   static std::vector<Index>& he_twin(Mesh& m) { return m.he_twin_; }
   static std::vector<Index>& he_edge(Mesh& m) { return m.he_edge_; }
   static std::vector<Index>& edge_he(Mesh& m) { return m.edge_he_; }
@@ -148,7 +152,12 @@ struct MeshAccess {
   static const std::vector<Index>& he_twin(const Mesh& m) { return m.he_twin_; }
   static const std::vector<Index>& he_edge(const Mesh& m) { return m.he_edge_; }
   static const std::vector<Index>& edge_he(const Mesh& m) { return m.edge_he_; }
-  static void set_uniform_size(Mesh& m, int n) { m.uniform_size_ = n; }
+  // Declares every face to have n vertices (face_begin / he_face stay implied).
+  static void set_uniform_size(Mesh& m, Index n) {
+    m.n_ = n;
+    m.face_begin_.clear();
+    m.he_face_.clear();
+  }
 };
 
 }  // namespace strale::mesh
