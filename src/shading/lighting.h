@@ -33,7 +33,8 @@ double metallic_fresnel(double cos_angle);
 // `reflection metallic` tints by the pigment.
 Rgb reflectivity(const scene::Finish& f, double cos_i, double ior, const Rgb& pigment);
 
-// Unpolarised dielectric Fresnel reflectance for relative index n = ior_outside / ior_inside...
+// Unpolarised dielectric Fresnel reflectance at cos_i for the relative index ior (inside over
+// outside); 1 under total internal reflection.
 double fresnel_dielectric(double cos_i, double ior);
 
 }  // namespace strale::shading
