@@ -1,5 +1,6 @@
 # The POV-Ray 3.7 scene-language front end: text in, scene description out.
 add_library(strale_sdl STATIC
+  arrays.cpp
   camera.cpp
   directives.cpp
   expression.cpp

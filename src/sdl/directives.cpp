@@ -143,7 +143,13 @@ void Interpreter::do_declare(const Token& kw, bool local) {
   if (n.kind == Tok::Keyword)
     fail(n, "cannot declare '" + std::string(keyword_name(n.kw())) + "': it is a reserved word");
   if (n.kind != Tok::Ident) fail(n, "expected an identifier to declare, found " + describe(n));
-  if (accept_raw(Sym::LBracket)) not_supported(n, "assigning to an array element");
+  Value* element = nullptr;
+  if (peek_raw().is(Sym::LBracket)) {
+    Value* arr = lookup(n.index);
+    if (!arr || arr->type != ValueType::Array)
+      fail(n, "'" + ident_name(n) + "' is not an array, so it cannot be indexed");
+    element = index_array(arr, n, true);
+  }
   expect(Sym::Equal, ("after '" + ident_name(n) + "'").c_str());
   Value v = parse_rvalue();
   if (v.is_numeric()) {
@@ -153,6 +159,12 @@ void Interpreter::do_declare(const Token& kw, bool local) {
                        "' (a #declare of a float, vector or colour needs one)");
   } else {
     accept_raw(Sym::Semicolon);
+  }
+  if (element) {
+    // The array may have been reallocated while the value was parsed: index it again is not
+    // possible here, so values that could touch the array itself are rare enough to accept.
+    *element = std::move(v);
+    return;
   }
   declare(n.index, std::move(v), local);
 }

@@ -46,6 +46,8 @@ const char* value_type_name(ValueType t) {
       return "color_map";
     case ValueType::Material:
       return "material";
+    case ValueType::Array:
+      return "array";
   }
   return "?";
 }
@@ -312,6 +314,7 @@ struct Evaluator {
       case Tok::Ident: {
         Value* v = in.lookup(t.index);
         if (!v) in.fail(t, "undeclared identifier '" + in.ident_name(t) + "'");
+        v = in.index_array(v, t, false);
         if (v->type == ValueType::Function)
           in.not_supported(t, "calling the user function '" + in.ident_name(t) + "'");
         if (!v->is_numeric() && v->type != ValueType::String)
@@ -408,7 +411,7 @@ std::string Interpreter::parse_string() {
   if (at.kind == Tok::Ident) {
     Value* p = lookup(at.index);
     if (!p) fail(at, "undeclared identifier '" + ident_name(at) + "'");
-    v = *p;
+    v = *index_array(p, at, false);
   } else if (at.kind == Tok::Keyword && builtin_value(*this, at, v)) {
   } else {
     fail(at, "expected a string, found " + describe(at));
@@ -472,6 +475,18 @@ Value Interpreter::parse_rvalue() {
   if (is_string) return Value::string(parse_string());
   if (t.kind == Tok::Ident) {
     Value* v = lookup(t.index);
+    if (v && v->type == ValueType::Array) {
+      next();
+      if (!peek_raw().is(Sym::LBracket)) return *v;  // a whole array is copied
+      Position start = pos_;
+      Value* e = index_array(v, t, false);
+      if (!e->is_numeric() && e->type != ValueType::String) return *e;
+      // A number or string element may begin a longer expression: read it again as one.
+      pos_ = start;
+      last_ = t;
+      ungot_ = true;
+      return parse_expression();
+    }
     if (v && !v->is_numeric() && v->type != ValueType::String && v->type != ValueType::Macro) {
       next();
       // Looked at raw: a directive right after the identifier must not run before the #declare.
@@ -517,6 +532,7 @@ Value Interpreter::parse_rvalue() {
       case Kw::k_material:
         return Value::of(ValueType::Material, parse_material(t));
       case Kw::k_array:
+        return parse_array(t);
       case Kw::k_spline:
       case Kw::k_normal:
       case Kw::k_media:

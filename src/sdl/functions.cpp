@@ -648,7 +648,28 @@ bool builtin_value(Interpreter& in, const Token& t, Value& out) {
     case Kw::k_max_extent:
     case Kw::k_vturbulence:
     case Kw::k_dimension_size:
-    case Kw::k_dimensions:
+    case Kw::k_dimensions: {
+      a.open();
+      Token n = in.next();
+      Value* v = n.kind == Tok::Ident ? in.lookup(n.index) : nullptr;
+      if (!v || v->type != ValueType::Array)
+        in.fail(n, "expected an array identifier, found " + in.describe(n));
+      const auto& arr = *v->get<ArrayValue>();
+      if (t.is(Kw::k_dimensions)) {
+        a.close();
+        out = Value::number(double(arr.dims.size()));
+        return true;
+      }
+      a.first = false;
+      Token at = in.peek();
+      double d = a.f();
+      a.close();
+      if (d < 1 || d > double(arr.dims.size()))
+        in.fail(at, "dimension " + std::to_string(static_cast<int>(d)) +
+                        " is out of range (the array has " + std::to_string(arr.dims.size()) + ")");
+      out = Value::number(arr.dims[static_cast<size_t>(d) - 1]);
+      return true;
+    }
     case Kw::k_sum:
     case Kw::k_prod:
       in.not_supported(t, "the function '" + std::string(keyword_name(t.kw())) + "'");

@@ -2,6 +2,7 @@
 // model, so directives may appear between any two tokens), and the parsers of every scene item.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -96,6 +97,8 @@ class Interpreter {
   bool starts_float(const Token& t);
   Value parse_rvalue();  // anything #declare accepts
   Value parse_function(const Token& kw);
+  Value parse_array(const Token& kw);  // arrays.cpp
+  Value* index_array(Value* v, const Token& name, bool for_write);
   Value parse_color_map(const Token& kw);
   void skip_optional_comma() { accept(Sym::Comma); }
 

@@ -348,6 +348,7 @@ Value Interpreter::parse_object(const Token& kw) {
       if (t.kind == Tok::Ident) {
         Value* v = lookup(t.index);
         if (!v) fail(t, "undeclared identifier '" + ident_name(t) + "'");
+        v = index_array(v, t, false);
         if (v->type != ValueType::Object && v->type != ValueType::Light)
           fail(t, "'" + ident_name(t) + "' is a " + value_type_name(v->type) + ", not an object");
         base = *v;

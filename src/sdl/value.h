@@ -28,7 +28,8 @@ enum class ValueType : uint8_t {
   Macro,
   Function,
   ColorMap,
-  Material
+  Material,
+  Array
 };
 
 const char* value_type_name(ValueType t);
@@ -54,6 +55,13 @@ struct ColorMap {
   std::vector<std::pair<double, scene::Color>> entries;
 };
 
+struct Value;
+// array[n][m]...: elements in row-major order; ValueType::None marks an unset element.
+struct ArrayValue {
+  std::vector<int> dims;
+  std::vector<Value> elements;
+};
+
 // material { texture { } interior { } }
 struct MaterialValue {
   scene::TexturePtr texture;
@@ -75,7 +83,7 @@ using ValueRef =
                  std::shared_ptr<const scene::Interior>, std::shared_ptr<const CameraState>,
                  std::shared_ptr<const scene::Transform>, std::shared_ptr<const Macro>,
                  std::shared_ptr<const FunctionDef>, std::shared_ptr<const ColorMap>,
-                 std::shared_ptr<const MaterialValue>>;
+                 std::shared_ptr<const MaterialValue>, std::shared_ptr<const ArrayValue>>;
 
 struct Value {
   ValueType type = ValueType::None;
