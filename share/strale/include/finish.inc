@@ -1,3 +1,5 @@
+// Strale's finish.inc: the same identifiers and values as POV-Ray 3.7's finish.inc.
+// Eight ready-made finishes: dull and shiny highlights, phong variants, glossy, luminous, mirror.
 #ifndef (Finish_Inc_Temp)
   #declare Finish_Inc_Temp = version;
   #version 3.5;
