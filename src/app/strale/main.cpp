@@ -147,6 +147,11 @@ int run(int argc, char** argv) {
                                                       : image::FileFormat::Ppm;
     wopt.bits = opt.bits;
     wopt.alpha = opt.output_alpha && opt.format == app::OutputFormat::Png;
+    // Unset File_Gamma is sRGB in POV-Ray 3.7; a number is a plain power law.
+    if (opt.file_gamma) {
+      wopt.srgb = false;
+      wopt.gamma = *opt.file_gamma;
+    }
     if (auto err = image::write_image(img, out, wopt)) {
       std::fprintf(stderr, "strale: error: %s\n", err->c_str());
       return 1;

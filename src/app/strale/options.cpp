@@ -198,8 +198,11 @@ void apply_ini_setting(Options& opt, const std::string& raw_key, const std::stri
   else if (key == "end_row") opt.end_row = parse_bound(value, "End_Row", where);
   else if (key == "start_column") opt.start_col = parse_bound(value, "Start_Column", where);
   else if (key == "end_column") opt.end_col = parse_bound(value, "End_Column", where);
-  else if (key == "display_gamma") opt.display_gamma = num("Display_Gamma");
-  else if (key == "file_gamma") opt.file_gamma = num("File_Gamma");
+  else if (key == "display_gamma") opt.display_gamma = lower(value) == "srgb" ? 2.2 : num("Display_Gamma");
+  else if (key == "file_gamma") {
+    if (lower(value) == "srgb") opt.file_gamma.reset();  // POV-Ray's default, named
+    else opt.file_gamma = num("File_Gamma");
+  }
   else if (key == "clock") opt.clock = num("Clock");
   else if (key == "version") opt.version = num("Version");
   else if (key == "quality") opt.quality = parse_int(value, "Quality", where, 0, 11);
