@@ -195,6 +195,13 @@ class Builder {
       op = shapes::CsgOp::Intersection;
     return std::make_unique<shapes::Csg>(op, std::move(kids));
   }
+  // Shapes whose creation step is not written yet.
+  template <class T>
+  ShapePtr make_shape(const T&, const Transform&, const shading::Material*,
+                      const scene::Interior*) {
+    warn_once("mesh, nurbs_surface and subdivision_surface objects");
+    return nullptr;
+  }
   ShapePtr make_shape(const scene::Unsupported& u, const Transform&, const shading::Material*,
                       const scene::Interior*) {
     warn_once(u.what);

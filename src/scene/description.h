@@ -3,6 +3,7 @@
 // 3.7's default value, so a default-constructed element means "as POV-Ray would do".
 #pragma once
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -117,8 +118,58 @@ struct Unsupported {
   std::vector<double> params;  // the numbers written, where the SDL reads them (torus, poly, ...)
 };
 
+// POV-Ray's mesh and mesh2 (and any triangle list, e.g. a mesh file): shared arrays, one
+// triangle per index triple. `normal_indices` empty = flat triangles (or, when normals has one
+// entry per vertex, the face indices are used for them too, as mesh2 does); a triangle whose
+// normal triple is {-1,-1,-1} is flat in a smooth mesh. `uv_indices` likewise. `textures` is
+// mesh2's texture_list: `texture_indices` holds one to three indices per triangle into it
+// (POV-Ray interpolates three; Strale uses the first), -1 = the object's own texture.
+// `inside_vector` set: the mesh is a solid, inside where a ray along it crosses it an odd number
+// of times (POV-Ray's rule); unset: no inside.
+struct Mesh {
+  std::vector<Vec3> vertices;
+  std::vector<Vec3> normals;
+  std::vector<Vec2> uvs;
+  std::vector<std::array<int, 3>> faces;
+  std::vector<std::array<int, 3>> normal_indices;
+  std::vector<std::array<int, 3>> uv_indices;
+  std::vector<TexturePtr> textures;
+  std::vector<std::array<int, 3>> texture_indices;  // {i, j, k}; j, k = -1 when one given
+  std::optional<Vec3> inside_vector;
+};
+
+// A tensor-product NURBS surface (Strale extension): orders are degree + 1; the net has count_u
+// rows of count_v points, row-major (points[i * count_v + j] is P_ij, i along u). Points are
+// homogeneous: (w x, w y, w z, w). Trim loops are closed polylines in (u, v), counter-clockwise
+// outer loops and clockwise holes. `tolerance` is the largest distance between the rendered
+// triangles and the surface, in object units.
+struct NurbsSurface {
+  int degree_u = 3, degree_v = 3;
+  int count_u = 0, count_v = 0;
+  std::vector<double> knots_u, knots_v;
+  std::vector<math::Vec4> points;
+  std::vector<std::vector<Vec2>> trims;
+  double tolerance = 1e-3;
+};
+
+// A subdivision surface (Strale extension): an n-gon control mesh written inline or read from
+// `mesh_file` (then `points`/`faces` are empty), refined `levels` times, then (limit) moved to the
+// limit surface; limit normals shade it either way. Creases: the edge joining two control
+// vertices, sharpness 0 (smooth) .. 10 (infinitely sharp), semi-sharp between.
+enum class SubdivisionScheme { CatmullClark, Loop };
+struct SubdivisionCrease { int a = 0, b = 0; double sharpness = 10; };
+struct SubdivisionSurface {
+  std::vector<Vec3> points;
+  std::vector<std::vector<int>> faces;
+  std::string mesh_file;  // resolved path, when read from a file
+  SubdivisionScheme scheme = SubdivisionScheme::CatmullClark;
+  int levels = 3;
+  std::vector<SubdivisionCrease> creases;
+  bool limit = true;
+};
+
 using Shape = std::variant<Sphere, Plane, Box, Cylinder, Cone, Disc, Triangle, SmoothTriangle,
-                           Polygon, Csg, Unsupported>;
+                           Polygon, Csg, Mesh, NurbsSurface, SubdivisionSurface, Unsupported>;
 
 struct Object {
   Shape shape;
