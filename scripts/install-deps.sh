@@ -8,6 +8,7 @@ packages=(
   libtbb-dev libcli11-dev libfmt-dev
   libglu1-mesa-dev libosd-dev
   povray povray-includes povray-examples
+  view3dscene
   python3
 )
 missing=()
