@@ -52,7 +52,7 @@ Value Interpreter::parse_array(const Token& kw) {
       if (!open.is(Sym::LBrace))
         fail(open, "expected '{' in the array initialiser, found " + describe(open));
       for (int i = 0; i < a->dims[dim]; ++i) {
-        if (i) expect(Sym::Comma, "between array elements");
+        if (i) accept(Sym::Comma);  // POV-Ray lets the commas go
         if (dim + 1 < a->dims.size())
           fill(dim + 1);
         else

@@ -48,6 +48,8 @@ const char* value_type_name(ValueType t) {
       return "material";
     case ValueType::Array:
       return "array";
+    case ValueType::Opaque:
+      return "not yet supported";
   }
   return "?";
 }
@@ -544,8 +546,16 @@ Value Interpreter::parse_rvalue() {
       case Kw::k_density_map:
       case Kw::k_fog:
       case Kw::k_rainbow:
-      case Kw::k_sky_sphere:
-        not_supported(t, "declaring a '" + std::string(keyword_name(t.kw())) + "'");
+      case Kw::k_sky_sphere: {
+        // Parsed structurally and recorded; the value only names its kind for now.
+        std::string kind(keyword_name(t.kw()));
+        if (Token open = next(); !open.is(Sym::LBrace))
+          fail(open, "expected '{' after " + kind + ", found " + describe(open));
+        skip_block(t, kind);
+        Value v = Value::string(kind);
+        v.type = ValueType::Opaque;
+        return v;
+      }
       default:
         break;
     }

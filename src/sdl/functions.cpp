@@ -642,11 +642,6 @@ bool builtin_value(Interpreter& in, const Token& t, Value& out) {
       out = Value::number(double(st) / 4294967295.0);
       return true;
     }
-    case Kw::k_trace:
-    case Kw::k_inside:
-    case Kw::k_min_extent:
-    case Kw::k_max_extent:
-    case Kw::k_vturbulence:
     case Kw::k_dimension_size:
     case Kw::k_dimensions: {
       a.open();
@@ -670,6 +665,11 @@ bool builtin_value(Interpreter& in, const Token& t, Value& out) {
       out = Value::number(arr.dims[static_cast<size_t>(d) - 1]);
       return true;
     }
+    case Kw::k_trace:
+    case Kw::k_inside:
+    case Kw::k_min_extent:
+    case Kw::k_max_extent:
+    case Kw::k_vturbulence:
     case Kw::k_sum:
     case Kw::k_prod:
       in.not_supported(t, "the function '" + std::string(keyword_name(t.kw())) + "'");

@@ -103,7 +103,18 @@ bool take_identifier(Interpreter& in, ValueType type, std::shared_ptr<T>& target
   Token t = in.peek();
   if (t.kind != Tok::Ident) return false;
   Value* v = in.lookup(t.index);
-  if (!v || v->type != type) return false;
+  if (!v) return false;
+  if (v->type == ValueType::Array) {
+    // An element of the wanted type: the indices are read (a wrong type is an error then).
+    in.next();
+    Value* e = in.index_array(v, t, false);
+    if (e->type != type)
+      in.fail(t, "element of '" + in.ident_name(t) + "' is a " + value_type_name(e->type) +
+                     ", not a " + value_type_name(type));
+    *target = *e->get<T>();
+    return true;
+  }
+  if (v->type != type) return false;
   in.next();
   *target = *v->get<T>();
   return true;

@@ -29,7 +29,8 @@ enum class ValueType : uint8_t {
   Function,
   ColorMap,
   Material,
-  Array
+  Array,
+  Opaque  // a declared feature not handled yet (sky_sphere, normal, ...); ref holds its kind
 };
 
 const char* value_type_name(ValueType t);

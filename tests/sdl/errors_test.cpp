@@ -135,7 +135,7 @@ TEST(Errors, ArrayIndexOutOfRange) {
   expect_error("#declare A = array[3];\n#declare A[3] = 1;", "2:12", "index 3 is out of range");
   expect_error("#declare A = array[3] {1, 2, 3}\n#declare X = A[-1];", "2:16", "out of range");
   expect_error("#declare A = array[3];\n#declare X = A[0];", "2:14", "used before it was set");
-  expect_error("#declare A = array[2] {1}", "1:25", "expected ','");
+  expect_error("#declare A = array[2] {1}", "1:25", "expected a float");
   expect_error("#declare A = array[1e12];", "1:20", "array too large");
 }
 
