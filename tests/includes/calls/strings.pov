@@ -1,0 +1,16 @@
+// Calls of every strings.inc macro.
+#declare Probe_C = rgbft <0.125, 0.5, 1 / 3, 0.25, 0.75>;
+Probe_S("CRGBFTStr", CRGBFTStr(Probe_C, 0, 3))
+Probe_S("CRGBFTStr 8", CRGBFTStr(Probe_C, 8, 5))
+Probe_S("CRGBStr", CRGBStr(Probe_C, 0, -1))
+Probe_S("CRGBStr 6", CRGBStr(Probe_C, 6, 2))
+Probe_S("Str", Str(pi))
+Probe_S("Str 2", Str(-1 / 7))
+Probe_S("VStr2D", VStr2D(<1 / 3, -2.5>))
+Probe_S("VStr", VStr(<1 / 3, -2.5, 1e-5>))
+Probe_S("Vstr2D", Vstr2D(<1 / 3, -2.5>, 7, 2))
+Probe_S("Vstr", Vstr(<1 / 3, -2.5, 100>, 0, 4))
+Probe_S("Triangle_Str", Triangle_Str(<0, 0, 0>, <1, 0.5, 0>, <1 / 3, 1, -1>))
+Probe_S("Smooth_Triangle_Str", Smooth_Triangle_Str(<0, 0, 0>, y, <1, 0.5, 0>, <0, 1, 1>, <1 / 3, 1, -1>, -x))
+Parse_String("#declare Probe_Parsed = 6 * 7;")
+Probe_V("Parse_String", Probe_Parsed)
