@@ -29,7 +29,7 @@ run_side() { # side folder-of-includes probe-name -> side/NAME.debug, side/NAME.
   local side="$1" incs="$2" name="$3" w="$4" h="$5"
   local dir="$tmp/$side"
   mkdir -p "$dir"
-  rm -f "$dir"/*.inc "$dir"/*.map "$dir"/*.ttf
+  rm -f "$dir"/*.inc "$dir"/*.map "$dir"/*.ttf "$dir"/probe_out*
   cp "$incs"/*.inc "$dir"/
   cp "$theirs"/*.map "$theirs"/*.ttf "$theirs"/*.png "$dir"/ 2>/dev/null || true
   cp "$tmp/probe.pov" "$dir/probe.pov"
@@ -60,6 +60,12 @@ for name in "${names[@]}"; do
       head -20 "$tmp/diff"
       ok=0
     fi
+    for out in "$tmp/theirs"/probe_out*; do # files the probe writes (df3, meshes)
+      [ -e "$out" ] || continue
+      if ! cmp -s "$out" "$tmp/ours/$(basename "$out")"; then
+        echo "FAIL $name: written file $(basename "$out") differs"; ok=0
+      fi
+    done
     if ! cmp -s "$tmp/theirs/probe.ppm" "$tmp/ours/probe.ppm"; then
       psnr="$(python3 "$here/tests/includes/psnr.py" "$tmp/theirs/probe.ppm" "$tmp/ours/probe.ppm" $cols)"
       case "$psnr" in
