@@ -157,7 +157,12 @@ class Interpreter {
   Interner interner_;
   std::vector<SourceFile> files_;
   std::unordered_map<std::string, int> file_cache_;  // resolved path -> files_ index
-  std::vector<std::unordered_map<int, Value>> scopes_;
+  struct Scope {
+    std::unordered_map<int, Value> values;
+    // Macro parameters passed a bare identifier alias the caller's variable (by reference).
+    std::unordered_map<int, Value*> aliases;
+  };
+  std::vector<Scope> scopes_;
   std::vector<Frame> frames_;
   Position pos_;
   Token last_;

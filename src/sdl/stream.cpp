@@ -153,29 +153,47 @@ void Interpreter::note_unsupported(const Token& t, const std::string& what) {
 
 Value* Interpreter::lookup(int id) {
   for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it) {
-    auto f = it->find(id);
-    if (f != it->end()) return &f->second;
+    if (!it->aliases.empty()) {
+      auto a = it->aliases.find(id);
+      if (a != it->aliases.end()) return a->second;
+    }
+    auto f = it->values.find(id);
+    if (f != it->values.end()) return &f->second;
   }
   return nullptr;
 }
 
 // #local writes the innermost scope; #declare changes the innermost existing definition (a
-// macro's local included, as POV-Ray does) or else creates a global one.
+// macro's local included, as POV-Ray does) or else creates a global one. A by-reference macro
+// parameter writes through to the caller's variable either way.
 void Interpreter::declare(int id, Value v, bool local) {
   if (local) {
-    scopes_.back()[id] = std::move(v);
+    Scope& s = scopes_.back();
+    if (auto a = s.aliases.find(id); a != s.aliases.end()) {
+      *a->second = std::move(v);
+      return;
+    }
+    s.values[id] = std::move(v);
     return;
   }
   if (Value* old = lookup(id)) {
     *old = std::move(v);
     return;
   }
-  scopes_.front()[id] = std::move(v);
+  scopes_.front().values[id] = std::move(v);
 }
 
 bool Interpreter::undef(int id) {
-  for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it)
-    if (it->erase(id)) return true;
+  for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it) {
+    if (it->aliases.erase(id)) return true;
+    auto f = it->values.find(id);
+    if (f == it->values.end()) continue;
+    const Value* gone = &f->second;
+    for (auto& s : scopes_)  // no alias may outlive the variable it names
+      std::erase_if(s.aliases, [&](const auto& a) { return a.second == gone; });
+    it->values.erase(f);
+    return true;
+  }
   return false;
 }
 
@@ -315,6 +333,7 @@ void Interpreter::invoke_macro(const Token& name, const std::shared_ptr<const Ma
   if (Token t = next(); !t.is(Sym::LParen))
     fail(t, "expected '(' after macro name '" + ident_name(name) + "', found " + describe(t));
   std::unordered_map<int, Value> args;
+  std::unordered_map<int, Value*> aliases;
   size_t n = m->params.size();
   for (size_t i = 0; i < n; ++i) {
     Token t = peek();
@@ -323,6 +342,12 @@ void Interpreter::invoke_macro(const Token& name, const std::shared_ptr<const Ma
       if (!m->optional[i])
         fail(t, "macro '" + ident_name(name) + "' expects " + std::to_string(n) +
                     " arguments; argument '" + interner_.name(m->params[i]) + "' is missing");
+    } else if (Value* var = t.kind == Tok::Ident ? lookup(t.index) : nullptr;
+               var && var->type != ValueType::Macro && ungot_ &&
+               (files_[pos_.file].lexed.tokens[pos_.index].is(Sym::Comma) ||
+                files_[pos_.file].lexed.tokens[pos_.index].is(Sym::RParen))) {
+      next();  // a bare identifier: passed by reference, as POV-Ray does
+      aliases[m->params[i]] = var;
     } else {
       args[m->params[i]] = parse_rvalue();
     }
@@ -348,7 +373,8 @@ void Interpreter::invoke_macro(const Token& name, const std::shared_ptr<const Ma
   fr.scope = true;
   frames_.push_back(fr);
   push_scope();
-  scopes_.back() = std::move(args);
+  scopes_.back().values = std::move(args);
+  scopes_.back().aliases = std::move(aliases);
   ++macro_depth_;
   pos_ = {m->file, m->body_index};
 }

@@ -66,3 +66,28 @@ Local()
 #version 3.7;
 /* nested /* block */ comment */
 #debug "end\n"
+#declare S1 = "no semicolon after a string"
+#declare S2 = S1;
+#debug concat(S2, "\n")
+#declare Obj1 = sphere { 0, 1 }
+#declare Obj2 = object { Obj1 }
+#ifdef (Obj2) #debug "objects declared back to back\n" #end
+#if ("abc" = "abc") #debug "string equality\n" #end
+#if ("abc" != "abd") #debug "string inequality\n" #end
+#declare V = <1 2 3>;
+#debug concat("vector without commas = ", vstr(3, V, ",", 0, 0), "\n")
+#macro Inc(N) #declare N = N + 1; #end
+#declare Counter = 5;
+Inc(Counter)
+Inc(Counter)
+#debug concat("by reference = ", str(Counter, 0, 0), "\n")
+#macro SetLocal(N) #local N = 42; #end
+SetLocal(Counter)
+#debug concat("local on a reference = ", str(Counter, 0, 0), "\n")
+#declare Val = 3;
+Inc(Val + 0)
+#debug concat("by value = ", str(Val, 0, 0), "\n")
+#macro Swap(A, B) #local T = A; #declare A = B; #declare B = T; #end
+#declare P = 1; #declare Q = 2;
+Swap(P, Q)
+#debug concat("swap = ", str(P, 0, 0), " ", str(Q, 0, 0), "\n")
