@@ -26,7 +26,7 @@ OBJECTS = {"sphere", "box", "cylinder", "cone", "torus", "plane", "quadric", "po
 TILES = {"texture", "pigment", "finish", "normal", "material", "interior", "color_map",
          "colour_map", "pigment_map", "normal_map", "texture_map", "slope_map"}
 VALUE_START = re.compile(r"^(rgb|rgbf|rgbt|rgbft|srgb\w*|color|colour|<|-|\+|\(|\d|\.\d|"
-                         r"[a-z_]+\(|red|green|blue|filter|transmit|gray|pi\b|x\b|y\b|z\b|t\b)")
+                         r"[a-z_]+\(|true\b|false\b|on\b|off\b|yes\b|no\b|red|green|blue|filter|transmit|gray|pi\b|x\b|y\b|z\b|t\b)")
 
 
 # Files that use names of other files without including them (as in POV-Ray); the probe
