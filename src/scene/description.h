@@ -65,6 +65,9 @@ struct Finish {
 struct Texture {
   PigmentPtr pigment;  // null: POV-Ray's default (black)
   std::shared_ptr<const Finish> finish;  // null: the default finish
+  // Texture space -> the owning object's space. The SDL sets it to undo the object's transforms
+  // written before the texture, so a texture stays where it was written and then moves with
+  // the object's later transforms (POV-Ray's rule).
   Transform transform;
   SourceLocation where;
 };
