@@ -4,10 +4,12 @@
 #include <numbers>
 #include <set>
 
+#include "render/build_surfaces.h"
 #include "shapes/box.h"
 #include "shapes/cone.h"
 #include "shapes/csg.h"
 #include "shapes/disc.h"
+#include "shapes/mesh.h"
 #include "shapes/plane.h"
 #include "shapes/polygon.h"
 #include "shapes/smooth_triangle.h"
@@ -82,6 +84,7 @@ class Builder {
       out_.materials.push_back(std::move(m));
       mat = out_.materials.back().get();
     }
+    where_ = &obj.where;
     ShapePtr s = std::visit(
         [&](const auto& shape) { return make_shape(shape, world, mat, interior); }, obj.shape);
     if (!s) return s;
@@ -195,12 +198,22 @@ class Builder {
       op = shapes::CsgOp::Intersection;
     return std::make_unique<shapes::Csg>(op, std::move(kids));
   }
-  // Shapes whose creation step is not written yet.
-  template <class T>
-  ShapePtr make_shape(const T&, const Transform&, const shading::Material*,
+  ShapePtr make_shape(const scene::Mesh& m, const Transform& w, const shading::Material*,
+                      const scene::Interior* i) {
+    auto mesh = std::make_unique<shapes::Mesh>(mesh_input(m, w, *where_));
+    // mesh2's texture_list: part k + 1 wears textures[k]; part 0 the object's own texture.
+    for (size_t k = 0; k < m.textures.size(); ++k)
+      if (m.textures[k]) mesh->part(static_cast<uint32_t>(k + 1)).material =
+          material(m.textures[k].get(), i, w);
+    return mesh;
+  }
+  ShapePtr make_shape(const scene::NurbsSurface& n, const Transform& w, const shading::Material*,
                       const scene::Interior*) {
-    warn_once("mesh, nurbs_surface and subdivision_surface objects");
-    return nullptr;
+    return std::make_unique<shapes::Mesh>(nurbs_input(n, w, *where_));
+  }
+  ShapePtr make_shape(const scene::SubdivisionSurface& s, const Transform& w,
+                      const shading::Material*, const scene::Interior*) {
+    return std::make_unique<shapes::Mesh>(subdivision_input(s, w, *where_));
   }
   ShapePtr make_shape(const scene::Unsupported& u, const Transform&, const shading::Material*,
                       const scene::Interior*) {
@@ -212,6 +225,7 @@ class Builder {
   const std::function<void(const std::string&)>& warn_;
   std::set<std::string> warned_;
   const shading::Material* default_ = nullptr;
+  const scene::SourceLocation* where_ = nullptr;  // of the object being made, for errors
 };
 
 LightInfo make_light(const scene::Light& l, Builder& b) {

@@ -26,6 +26,8 @@ const char* shape_kind_name(ShapeKind kind) {
       return "CSG";
     case ShapeKind::Transformed:
       return "Transformed";
+    case ShapeKind::Mesh:
+      return "Mesh";
     case ShapeKind::Count:
       break;
   }

@@ -42,6 +42,7 @@ enum class ShapeKind {
   Polygon,
   Csg,
   Transformed,
+  Mesh,
   Count
 };
 

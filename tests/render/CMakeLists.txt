@@ -24,3 +24,9 @@ if(TARGET strale_sdl)
   target_compile_definitions(render_povray_test PRIVATE STRALE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(render_povray_test PROPERTIES TIMEOUT 120)
 endif()
+
+# Triangle meshes, NURBS and subdivision surfaces (shapes::Mesh and the creation step).
+add_executable(render_mesh_test mesh_test.cpp surfaces_test.cpp)
+target_link_libraries(render_mesh_test PRIVATE strale_render strale_render_test_scenes strale_image
+                      GTest::gtest_main)
+gtest_discover_tests(render_mesh_test)
