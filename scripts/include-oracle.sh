@@ -40,12 +40,15 @@ run_side() { # side folder-of-includes probe-name -> side/NAME.debug, side/NAME.
 for name in "${names[@]}"; do
   base="${name%.inc}"
   if [ ! -f "$theirs/$name" ]; then echo "SKIP $name: POV-Ray has no such file"; continue; fi
-  PROBE_SIZE_FILE="$tmp/size" python3 "$here/tests/includes/make-probe.py" "$theirs" "$name" \
+  PROBE_OURS_DIR="$ours" PROBE_SIZE_FILE="$tmp/size" python3 "$here/tests/includes/make-probe.py" "$theirs" "$name" \
       "$here/tests/includes/calls" >"$tmp/probe.pov" 2>"$tmp/coverage" || {
     echo "FAIL $name: probe generation failed"; failed=1; continue; }
   read -r cols rows <"$tmp/size"
   w=$((cols * 32)); h=$((rows * 32))
   ok=1
+  if grep -q "^MISSING" "$tmp/coverage"; then
+    echo "FAIL $name: $(grep "^MISSING" "$tmp/coverage")"; ok=0
+  fi
   for side in ours theirs; do
     incs="$ours"; [ "$side" = theirs ] && incs="$theirs"
     if ! run_side "$side" "$incs" "$name" "$w" "$h"; then
@@ -76,6 +79,6 @@ for name in "${names[@]}"; do
   fi
   lines=$(wc -l <"$tmp/theirs/probe.debug" 2>/dev/null || echo 0)
   if [ $ok = 1 ]; then echo "ok   $name ($lines debug lines, ${cols}x$rows tiles)"; else failed=1; fi
-  sed 's/^/     /' "$tmp/coverage"
+  grep -v "^MISSING" "$tmp/coverage" | sed 's/^/     /' 
 done
 exit $failed

@@ -310,6 +310,15 @@ def main():
                      + (f"; macros not called: {' '.join(m for m in macros if m not in called)}"
                         if len(called) < len(macros) else "") + "\n")
     print(f"{cols} {rows}", file=open(os.environ.get("PROBE_SIZE_FILE", os.devnull), "w"))
+    ours = os.environ.get("PROBE_OURS_DIR")
+    if ours:
+        # every name POV-Ray's file declares must be declared by ours too
+        path = os.path.join(ours, name)
+        text = strip_comments(open(path, encoding="latin-1").read()) if os.path.exists(path) else ""
+        missing = [n for n in order + macros
+                   if not re.search(r"#\s*(declare|macro)\s+" + n + r"\b", text)]
+        if missing:
+            sys.stderr.write(f"MISSING in Strale's {name}: {' '.join(missing)}\n")
 
 
 if __name__ == "__main__":
