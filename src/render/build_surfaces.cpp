@@ -45,8 +45,37 @@ bool triple(const std::array<int, 3>& t, std::size_t size, bool none_ok, const c
 
 }  // namespace
 
+namespace {
+
+// A mesh file as an object: its faces fan-triangulated, flat.
+MeshInput mesh_file_input(const scene::Mesh& m, const Transform& world,
+                          const scene::SourceLocation& where) {
+  mesh::TriangleList list;
+  try {
+    mesh::Mesh file = meshio::read_mesh(m.file);
+    list = mesh::triangle_list(file, std::vector<Vec3>(file.num_vertices()));
+  } catch (const mesh::MeshError& e) {
+    fail(where, std::string("mesh_file: ") + e.what());
+  } catch (const meshio::MeshIoError& e) {
+    fail(where, std::string("mesh_file: ") + e.what());
+  }
+  MeshInput in;
+  in.positions = std::move(list.positions);
+  in.inside_vector = m.inside_vector;
+  for (const auto& tri : list.triangles) {
+    MeshTriangle t;
+    for (int k = 0; k < 3; ++k) t.v[k] = tri[k];
+    in.triangles.push_back(t);
+  }
+  put_world(in, world);
+  return in;
+}
+
+}  // namespace
+
 MeshInput mesh_input(const scene::Mesh& m, const Transform& world,
                      const scene::SourceLocation& where) {
+  if (!m.file.empty()) return mesh_file_input(m, world, where);
   MeshInput in;
   in.positions = m.vertices;
   in.normals = m.normals;

@@ -130,6 +130,7 @@ struct Unsupported {
 // `inside_vector` set: the mesh is a solid, inside where a ray along it crosses it an odd number
 // of times (POV-Ray's rule); unset: no inside.
 struct Mesh {
+  std::string file;  // mesh_file { }: read (OBJ, PLY, OFF, VRML) when the scene is built
   std::vector<Vec3> vertices;
   std::vector<Vec3> normals;
   std::vector<Vec2> uvs;

@@ -8,6 +8,7 @@ add_library(strale_sdl STATIC
   keywords.cpp
   lexer.cpp
   light.cpp
+  mesh_objects.cpp
   objects.cpp
   parse.cpp
   settings.cpp

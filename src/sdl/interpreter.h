@@ -124,6 +124,8 @@ class Interpreter {
   std::shared_ptr<const CameraState> parse_camera(const Token& open);  // camera.cpp
   void parse_global_settings(const Token& open);                       // settings.cpp
   void note_unsupported(const Token& t, const std::string& what);
+  bool parse_mesh_object(const Token& kw, scene::Object& o);  // mesh_objects.cpp
+  bool parse_mesh_modifier(const Token& t, scene::Object& o);
 
  private:
   friend struct StreamOps;

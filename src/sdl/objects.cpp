@@ -11,8 +11,6 @@ bool is_unsupported_shape(Kw k) {
   switch (k) {
     case Kw::k_torus:
     case Kw::k_blob:
-    case Kw::k_mesh:
-    case Kw::k_mesh2:
     case Kw::k_lathe:
     case Kw::k_sor:
     case Kw::k_prism:
@@ -57,6 +55,11 @@ bool Interpreter::is_object_start(const Token& t) {
     case Kw::k_merge:
     case Kw::k_object:
     case Kw::k_light_source:
+    case Kw::k_mesh:  // mesh_objects.cpp, with Strale's three below
+    case Kw::k_mesh2:
+    case Kw::k_mesh_file:
+    case Kw::k_nurbs_surface:
+    case Kw::k_subdivision_surface:
       return true;
     default:
       return is_unsupported_shape(t.kw());
@@ -178,10 +181,11 @@ void Interpreter::parse_object_mods(scene::Object& o, const Token& kw) {
         else
           fail(t, "'open' applies only to cylinders and cones here");
         break;
-      case Kw::k_uv_mapping:
       case Kw::k_cutaway_textures:
         not_supported(t, "'" + std::string(keyword_name(t.kw())) + "'");
       default:
+        if (parse_mesh_modifier(t, o)) break;
+        if (t.is(Kw::k_uv_mapping)) not_supported(t, "'uv_mapping'");
         if (is_object_start(t) && std::holds_alternative<scene::Csg>(o.shape))
           fail(t, "objects of a CSG must come before its modifiers");
         fail(t, "expected an object modifier, found " + describe(t));
@@ -369,6 +373,7 @@ Value Interpreter::parse_object(const Token& kw) {
       break;
     }
     default:
+      if (parse_mesh_object(kw, *o)) break;
       if (kw.is(Kw::k_text)) {
         // text { ttf "font" "string" thickness, offset }: not drawn yet, but POV-Ray's
         // statistics count one object per character, so the string is read.
