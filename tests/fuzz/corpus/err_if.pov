@@ -1,0 +1,2 @@
+#if (1)
+#declare X = 2;

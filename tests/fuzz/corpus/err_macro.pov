@@ -1,0 +1,2 @@
+#macro M(A)
+  #local B = A;

@@ -1,0 +1,2 @@
+#declare B = 2; /* open comment
+#declare C = 3;

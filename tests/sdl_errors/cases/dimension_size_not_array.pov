@@ -1,0 +1,2 @@
+#declare A = 1;
+#declare N = dimension_size(A, 1);

@@ -1,0 +1,2 @@
+#else
+#declare A = 1;

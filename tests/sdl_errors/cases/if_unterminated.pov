@@ -1,0 +1,2 @@
+#declare A = 1;
+#if (A) #declare B = 2;

@@ -1,0 +1,3 @@
+#if (Level > 1)
+  #error "level too high"
+#end

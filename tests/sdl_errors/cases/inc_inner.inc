@@ -1,0 +1,2 @@
+#declare Inner = 2;
+sphere { 0, }

@@ -1,0 +1,4 @@
+#macro Bad_Add(P)
+  #local Q = P + Missing_Name;
+  Q
+#end

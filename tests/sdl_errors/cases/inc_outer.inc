@@ -1,0 +1,2 @@
+#declare Outer = 1;
+#include "inc_inner.inc"

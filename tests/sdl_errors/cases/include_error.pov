@@ -1,0 +1,2 @@
+#declare A = 1;
+#include "inc_error.inc"

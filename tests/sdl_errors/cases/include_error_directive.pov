@@ -1,0 +1,2 @@
+#declare Level = 2;
+#include "inc_check.inc"

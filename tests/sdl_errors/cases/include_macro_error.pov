@@ -1,0 +1,3 @@
+#include "inc_macros.inc"
+#declare A = 1;
+#declare B = Bad_Add(A);

@@ -1,0 +1,2 @@
+#macro M(A, B, C) A #end
+#declare D = M(1, 2);

@@ -1,0 +1,2 @@
+#macro M(A) A #end
+#declare B = M(1, 2);

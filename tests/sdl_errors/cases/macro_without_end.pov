@@ -1,0 +1,2 @@
+#declare A = 1;
+#macro M(A) #local B = A;

@@ -1,0 +1,1 @@
+#declare A = rand(1);

@@ -1,0 +1,1 @@
+#declare A = sin(1, 2);

@@ -1,0 +1,1 @@
+#declare S = str(1, 2);

@@ -1,0 +1,2 @@
+#declare B = 2;
+#declare A = Foo + B;
