@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "sdl/expression.h"
+#include "sdl/statistics.h"
 
 namespace strale::sdl {
 
@@ -642,6 +643,24 @@ bool builtin_value(Interpreter& in, const Token& t, Value& out) {
       out = Value::number(double(st) / 4294967295.0);
       return true;
     }
+    case Kw::k_min_extent:
+    case Kw::k_max_extent: {
+      a.open();
+      Token n = in.next();
+      Value* v = n.kind == Tok::Ident ? in.lookup(n.index) : nullptr;
+      if (v) v = in.index_array(v, n, false);
+      if (!v || v->type != ValueType::Object)
+        in.fail(n, "expected an object identifier, found " + in.describe(n));
+      a.close();
+      scene::Vec3 lo, hi;
+      if (!object_extent(*v->get<scene::Object>(), lo, hi)) {
+        // POV-Ray reports its "infinite" box for unbounded objects
+        lo = {-1e10, -1e10, -1e10};
+        hi = {1e10, 1e10, 1e10};
+      }
+      out = vec_value(t.is(Kw::k_min_extent) ? lo : hi);
+      return true;
+    }
     case Kw::k_dimension_size:
     case Kw::k_dimensions: {
       a.open();
@@ -667,8 +686,6 @@ bool builtin_value(Interpreter& in, const Token& t, Value& out) {
     }
     case Kw::k_trace:
     case Kw::k_inside:
-    case Kw::k_min_extent:
-    case Kw::k_max_extent:
     case Kw::k_vturbulence:
     case Kw::k_sum:
     case Kw::k_prod:

@@ -53,6 +53,21 @@ Bounds flat(const Vec3& center, const Vec3& normal, double radius) {
 
 Bounds bounds_of(const scene::Object& o);
 
+// The box of a round shape along base->cap: its local box [-r, r]^2 x [0, 1] in a frame on the
+// axis, as POV-Ray bounds cylinders and cones (tight when the axis is along x, y or z).
+void axial_box(Bounds& b, const Vec3& base, const Vec3& cap, double r) {
+  Vec3 d = cap - base;
+  if (math::length(d) == 0) {
+    b.add(base);
+    return;
+  }
+  Vec3 n = math::normalize(d);
+  Vec3 helper = std::fabs(n.x) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
+  Vec3 u = math::normalize(math::cross(n, helper)), v = math::cross(n, u);
+  for (int i = 0; i < 8; ++i)
+    b.add(base + u * ((i & 1) ? r : -r) + v * ((i & 2) ? r : -r) + ((i & 4) ? d : Vec3()));
+}
+
 Bounds shape_bounds(const scene::Object& o) {
   Bounds b;
   std::visit(
@@ -67,12 +82,9 @@ Bounds shape_bounds(const scene::Object& o) {
           b.add(s.corner1);
           b.add(s.corner2);
         } else if constexpr (std::is_same_v<T, scene::Cylinder>) {
-          Vec3 r(s.radius, s.radius, s.radius);
-          b.add(s.base - r), b.add(s.base + r), b.add(s.cap - r), b.add(s.cap + r);
+          axial_box(b, s.base, s.cap, s.radius);
         } else if constexpr (std::is_same_v<T, scene::Cone>) {
-          double m = std::max(s.base_radius, s.cap_radius);
-          Vec3 r(m, m, m);
-          b.add(s.base - r), b.add(s.base + r), b.add(s.cap - r), b.add(s.cap + r);
+          axial_box(b, s.base, s.cap, std::max(s.base_radius, s.cap_radius));
         } else if constexpr (std::is_same_v<T, scene::Disc>) {
           b = flat(s.center, s.normal, s.radius);
         } else if constexpr (std::is_same_v<T, scene::Triangle>) {
@@ -190,6 +202,14 @@ void count_object(const scene::Object& obj, const std::unordered_set<const scene
                   const std::unordered_map<const scene::Object*, int>& glyphs,
                   scene::Stats& stats) {
   Counter{unsplit, glyphs, stats}.count(obj, scene::Transform());
+}
+
+bool object_extent(const scene::Object& obj, scene::Vec3& lo, scene::Vec3& hi) {
+  Bounds b = bounds_of(obj);
+  if (b.infinite || b.empty()) return false;
+  lo = b.lo;
+  hi = b.hi;
+  return true;
 }
 
 scene::Light transformed(const scene::Light& l, const scene::Transform& t) {

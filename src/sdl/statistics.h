@@ -21,4 +21,7 @@ void collect_lights(const scene::Object& obj, const scene::Transform& outer,
 
 scene::Light transformed(const scene::Light& l, const scene::Transform& t);
 
+// The world bounding box POV-Ray's min_extent/max_extent report; false when unbounded.
+bool object_extent(const scene::Object& obj, scene::Vec3& lo, scene::Vec3& hi);
+
 }  // namespace strale::sdl

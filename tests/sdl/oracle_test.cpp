@@ -48,7 +48,7 @@ TEST_P(Oracle, DebugOutputMatchesPovRay) {
 
 INSTANTIATE_TEST_SUITE_P(Sdl, Oracle,
                          ::testing::Values("expressions", "colors", "directives", "switch",
-                                           "random", "arrays"));
+                                           "random", "arrays", "extents"));
 
 }  // namespace
 }  // namespace strale::sdl::test
