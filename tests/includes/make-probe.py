@@ -316,7 +316,7 @@ def main():
         path = os.path.join(ours, name)
         text = strip_comments(open(path, encoding="latin-1").read()) if os.path.exists(path) else ""
         missing = [n for n in order + macros
-                   if not re.search(r"#\s*(declare|macro)\s+" + n + r"\b", text)]
+                   if not re.search(r'#\s*(declare|macro)\s+(deprecated\s+(once\s+)?"[^"]*"\s*)?' + n + r"\b", text)]
         if missing:
             sys.stderr.write(f"MISSING in Strale's {name}: {' '.join(missing)}\n")
 
