@@ -6,6 +6,8 @@
   #ifdef (View_POV_Include_Stack)
     #debug "including function.inc\n"
   #end
+
+  // POV-Ray's built-in functions by number: f(x, y, z, extra parameters...).
   #declare f_algbr_cyl1 = function { internal (0) }
   #declare f_algbr_cyl2 = function { internal (1) }
   #declare f_algbr_cyl3 = function { internal (2) }
@@ -91,6 +93,8 @@
     #local Colour_At = Pigment_Fn(vec.x, vec.y, vec.z);
     (Colour_At)
   #end
+
+  // The patterns as functions of x, y, z (values 0..1).
   #declare f_agate = function { pattern { agate } }
   #declare f_boxed = function { pattern { boxed } }
   #declare f_bozo = function { f_noise3d(x, y, z) }

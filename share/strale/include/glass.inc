@@ -8,6 +8,8 @@
   #end
   #include "glass_old.inc"
   #include "consts.inc"
+
+  // Glass colours (rgbf).
   #declare Col_Glass_Old = color rgbf <0.8, 0.9, 0.85, 0.85>;
   #declare Col_Glass_Winebottle = color rgbf <0.4, 0.72, 0.4, 0.6>;
   #declare Col_Glass_Beerbottle = color rgbf <0.7, 0.5, 0.1, 0.6>;
@@ -28,6 +30,8 @@
   #declare Col_Yellow = color rgb <0.8, 0.8, 0.2>;
   #declare Col_Orange = color rgb <1, 0.5, 0>;
   #declare Col_Vicksbottle = color rgb <0.1, 0.15, 0.5>;
+
+  // Coloured glasses and gem colours, numbered by depth of colour.
   #declare Col_Red_01 = color rgb <0.85, 0.1, 0.2>;
   #declare Col_Red_02 = color rgb <0.85, 0.35, 0.1>;
   #declare Col_Red_03 = color rgb <0.75, 0.2, 0.25>;

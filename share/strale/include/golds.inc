@@ -6,17 +6,23 @@
   #ifdef (View_POV_Include_Stack)
     #debug "including golds.inc\n"
   #end
+
+  // The base gold colour and the shade vectors that tint it.
   #declare GoldBase = <1, 0.875, 0.575>;
   #declare CVect1 = GoldBase - <0, 0.2, 0.4>;
   #declare CVect2 = GoldBase - <0, 0.15, 0.3>;
   #declare CVect3 = GoldBase - <0, 0.1, 0.2>;
   #declare CVect4 = GoldBase - <0, 0.05, 0.1>;
   #declare CVect5 = GoldBase - <0, 0, 0>;
+
+  // Pigments of five gold shades.
   #declare P_Gold1 = rgb CVect1;
   #declare P_Gold2 = rgb CVect2;
   #declare P_Gold3 = rgb CVect3;
   #declare P_Gold4 = rgb CVect4;
   #declare P_Gold5 = rgb CVect5;
+
+  // Reflection, ambient and diffuse amounts for the five finishes.
   #declare R_GoldA = P_Gold1 * 0.3 + <0.25, 0.25, 0.25>;
   #declare R_GoldB = P_Gold2 * 0.35 + <0.25, 0.25, 0.25>;
   #declare R_GoldC = P_Gold3 * 0.4 + <0.25, 0.25, 0.25>;
@@ -43,6 +49,8 @@
   #declare D_GoldD = max(D_GoldD, 0);
   #declare D_GoldE = max(D_GoldE, 0);
   #declare M = 1;
+
+  // Finishes from dull (A) to highly reflective (E).
   #declare F_MetalA = finish {
     brilliance 2
     diffuse D_GoldA
@@ -88,6 +96,8 @@
     specular 0.8
     roughness 1 / 120
   }
+
+  // Textures: each shade with each finish.
   #declare T_Gold_1A = texture { pigment { P_Gold1 } finish { F_MetalA } }
   #declare T_Gold_1B = texture { pigment { P_Gold1 } finish { F_MetalB } }
   #declare T_Gold_1C = texture { pigment { P_Gold1 } finish { F_MetalC } }

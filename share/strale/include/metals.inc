@@ -7,6 +7,8 @@
     #debug "including metals.inc\n"
   #end
   #include "golds.inc"
+
+  // Pigments of five shades of each metal, dark (1) to light (5).
   #declare P_Brass1 = color rgb <0.3, 0.2, 0.1>;
   #declare P_Brass2 = color rgb <0.5, 0.35, 0.25>;
   #declare P_Brass3 = color rgb <0.58, 0.42, 0.2>;
@@ -27,6 +29,8 @@
   #declare P_Silver3 = color rgb <0.94, 0.93, 0.9>;
   #declare P_Silver4 = color rgb <0.95, 0.91, 0.91>;
   #declare P_Silver5 = color rgb <0.91, 0.95, 0.91>;
+
+  // Finishes from dull (A) to highly reflective (E).
   #declare F_MetalA = finish {
     ambient 0.35
     brilliance 2
@@ -72,6 +76,8 @@
     roughness 1 / 120
     reflection 0.8
   }
+
+  // Textures: each shade with each finish.
   #declare T_Brass_1A = texture { pigment { P_Brass1 } finish { F_MetalA } }
   #declare T_Brass_1B = texture { pigment { P_Brass1 } finish { F_MetalB } }
   #declare T_Brass_1C = texture { pigment { P_Brass1 } finish { F_MetalC } }

@@ -6,6 +6,8 @@
   #ifdef (View_POV_Include_Stack)
     #debug "including skies.inc\n"
   #end
+
+  // Cloud pigments.
   #declare P_Cloud1 = pigment {
     bozo
     turbulence 0.65
@@ -53,6 +55,8 @@
     color_map { [0.2 SkyBlue * 0.85] [0.5 White] [1 Gray70] }
     scale <0.5, 0.15, 1>
   }
+
+  // Sky spheres.
   #declare S_Cloud1 = sky_sphere {
     pigment {
       gradient y
@@ -127,6 +131,8 @@
       scale <1, 0.3, 10>
     }
   }
+
+  // Cloud textures and cloud-layer objects (O_Cloud*) to place above a scene.
   #declare T_Cloud1 = texture {
     pigment { P_Cloud1 }
     finish { ambient 1 diffuse 0 }
@@ -161,7 +167,8 @@
       }
     }
     finish { ambient 1 diffuse 0 }
-  } texture { pigment { bozo turbulence 0.8 octaves 10 omega 0.5 lambda 2.5 color_map { [0, 0.4 color rgbt <0.75, 0.75, 0.75, 0> color rgbt <0.9, 0.9, 0.9, 0.9>] [0.4, 0.6 color rgbt <0.9, 0.9, 0.9, 0.9> color rgbt <1, 1, 1, 1>] [0.6, 1 color rgbt <1, 1, 1, 1> color rgbt <1, 1, 1, 1>] } } finish { ambient 0.95 diffuse 0 } scale 0.9 translate y * -0.15 }
+  }
+  texture { pigment { bozo turbulence 0.8 octaves 10 omega 0.5 lambda 2.5 color_map { [0, 0.4 color rgbt <0.75, 0.75, 0.75, 0> color rgbt <0.9, 0.9, 0.9, 0.9>] [0.4, 0.6 color rgbt <0.9, 0.9, 0.9, 0.9> color rgbt <1, 1, 1, 1>] [0.6, 1 color rgbt <1, 1, 1, 1> color rgbt <1, 1, 1, 1>] } } finish { ambient 0.95 diffuse 0 } scale 0.9 translate y * -0.15 }
   #declare O_Cloud2 = union {
     plane { y, 500 texture { T_Cloud3 scale 600 } }
     plane {

@@ -1,5 +1,5 @@
 // Strale's stoneold.inc: the same identifiers and values as POV-Ray 3.7's stoneold.inc.
-// The older stone pigments and textures (Jade, marbles, granites) kept for old scenes.
+// The stone textures of POV-Ray 3.1 under their old names (Grnt*, Crack*, Stone*).
 #ifndef (Stoneold_Inc_Temp)
   #declare Stoneold_Inc_Temp = version;
   #version 3.5;

@@ -6,6 +6,8 @@
   #ifdef (View_POV_Include_Stack)
     #debug "including stones1.inc\n"
   #end
+
+  // Granite textures T_Grnt0..29, single layers meant to be combined.
   #declare T_Grnt0 = texture {
     pigment {
       granite
@@ -434,6 +436,8 @@
       }
     }
   }
+
+  // Granite layers with transparent parts (T_Grnt0a..24a), for stacking over others.
   #declare T_Grnt0a = texture {
     pigment {
       granite
@@ -776,6 +780,8 @@
       }
     }
   }
+
+  // Crack layers T_Crack1..4.
   #declare T_Crack1 = texture {
     pigment {
       marble
@@ -820,6 +826,8 @@
       }
     }
   }
+
+  // Finished stone textures T_Stone1..24, built from the layers above.
   #declare T_Stone1 = texture {
     T_Grnt7
     scale <2, 3, 2>
@@ -829,7 +837,8 @@
     T_Grnt0
     scale <2, 3, 2>
     rotate <0, 0, 40>
-  } texture { T_Grnt7a scale <1.3, 2, 1.3> rotate <0, 0, -30> rotate <40, 0, 0> finish { phong 1 phong_size 90 ambient 0.2 } }
+  }
+  texture { T_Grnt7a scale <1.3, 2, 1.3> rotate <0, 0, -30> rotate <40, 0, 0> finish { phong 1 phong_size 90 ambient 0.2 } }
   #declare T_Stone3 = texture {
     T_Grnt5
     scale <2, 3, 2>
@@ -845,31 +854,45 @@
     T_Grnt12
     scale <2, 3, 2>
     rotate <0, 0, 40>
-  } texture { T_Grnt17a scale <2, 3, 2> rotate <0, 0, -30> } texture { T_Crack1 scale <1, 2, 1.4> rotate <10, 0, -20> finish { phong 1 phong_size 90 ambient 0.2 } }
+  }
+  texture { T_Grnt17a scale <2, 3, 2> rotate <0, 0, -30> }
+  texture { T_Crack1 scale <1, 2, 1.4> rotate <10, 0, -20> finish { phong 1 phong_size 90 ambient 0.2 } }
   #declare T_Stone6 = texture {
     T_Grnt18
     scale <1.5, 3, 3>
     rotate <0, 0, 40>
-  } texture { T_Grnt19 scale <2, 4, 1.3> rotate <0, 0, 30> finish { phong 1 phong_size 90 } } texture { T_Crack1 scale <1, 2, 1.4> rotate <10, 0, -20> finish { phong 1 phong_size 90 ambient 0.2 } }
+  }
+  texture { T_Grnt19 scale <2, 4, 1.3> rotate <0, 0, 30> finish { phong 1 phong_size 90 } }
+  texture { T_Crack1 scale <1, 2, 1.4> rotate <10, 0, -20> finish { phong 1 phong_size 90 ambient 0.2 } }
   #declare T_Stone7 = texture {
     pigment { color Salmon }
-  } texture { T_Grnt6a scale <1, 3, 2> rotate <0, 0, 40> } texture { T_Grnt9a scale <3.5, 5, 4> rotate <0, 0, 60> finish { phong 1 phong_size 90 } }
+  }
+  texture { T_Grnt6a scale <1, 3, 2> rotate <0, 0, 40> }
+  texture { T_Grnt9a scale <3.5, 5, 4> rotate <0, 0, 60> finish { phong 1 phong_size 90 } }
   #declare T_Stone8 = texture {
     pigment { color White }
     finish { ambient 0.4 crand 0.06 diffuse 0.7 }
-  } texture { T_Grnt0a scale <2, 3, 2> rotate <0, 0, -30> } texture { T_Grnt9a scale <5, 3, 4> rotate <0, 0, 40> finish { phong 1 ambient 0.2 diffuse 0.5 phong_size 90 } }
+  }
+  texture { T_Grnt0a scale <2, 3, 2> rotate <0, 0, -30> }
+  texture { T_Grnt9a scale <5, 3, 4> rotate <0, 0, 40> finish { phong 1 ambient 0.2 diffuse 0.5 phong_size 90 } }
   #declare T_Stone9 = texture {
     T_Grnt9
     scale <1.2, 2.4, 1.2>
     rotate <0, 0, -30>
     rotate <40, 0, 0>
-  } texture { T_Crack1 scale <1, 2, 1.4> rotate <10, 0, -20> finish { phong 1 phong_size 90 ambient 0.2 } }
+  }
+  texture { T_Crack1 scale <1, 2, 1.4> rotate <10, 0, -20> finish { phong 1 phong_size 90 ambient 0.2 } }
   #declare T_Stone10 = texture {
     pigment { color Black }
-  } texture { T_Grnt17a scale <3, 6, 2> rotate <0, 0, 50> } texture { T_Grnt3a scale <1, 2, 1> rotate <0, 0, -50> finish { phong 1 phong_size 90 } }
+  }
+  texture { T_Grnt17a scale <3, 6, 2> rotate <0, 0, 50> }
+  texture { T_Grnt3a scale <1, 2, 1> rotate <0, 0, -50> finish { phong 1 phong_size 90 } }
   #declare T_Stone11 = texture {
     pigment { color Black }
-  } texture { T_Grnt15a scale <1.2, 3, 1.5> rotate <70, 0, 30> finish { crand 0.03 } } texture { T_Grnt2a scale <3, 3, 4> rotate <0, 0, 40> } texture { T_Crack1 scale <1, 2, 1.4> rotate <10, 0, -20> finish { phong 1 phong_size 90 } }
+  }
+  texture { T_Grnt15a scale <1.2, 3, 1.5> rotate <70, 0, 30> finish { crand 0.03 } }
+  texture { T_Grnt2a scale <3, 3, 4> rotate <0, 0, 40> }
+  texture { T_Crack1 scale <1, 2, 1.4> rotate <10, 0, -20> finish { phong 1 phong_size 90 } }
   #declare T_Stone12 = texture {
     T_Grnt23
     scale <1, 5, 1>
@@ -899,7 +922,9 @@
     scale <1.3, 2, 2>
     rotate <0, 0, -30>
     finish { ambient 0.2 diffuse 0.9 crand 0.03 }
-  } texture { T_Grnt19 scale <2, 4, 2> rotate <0, 0, -30> finish { ambient 0.2 diffuse 0.9 crand 0.03 } } texture { T_Grnt20a scale <1, 2, 1> rotate <0, 0, 40> finish { phong 1 phong_size 90 } }
+  }
+  texture { T_Grnt19 scale <2, 4, 2> rotate <0, 0, -30> finish { ambient 0.2 diffuse 0.9 crand 0.03 } }
+  texture { T_Grnt20a scale <1, 2, 1> rotate <0, 0, 40> finish { phong 1 phong_size 90 } }
   #declare T_Stone17 = texture {
     T_Grnt20
     scale <1, 2, 2>
@@ -909,7 +934,10 @@
   #declare T_Stone18 = texture {
     pigment { color SeaGreen }
     finish { ambient 0.3 diffuse 0.6 crand 0.03 }
-  } texture { T_Grnt22 scale <1.5, 0.7, 0.5> rotate <0, 0, 40> } texture { T_Grnt20a scale <2.5, 2, 0.5> rotate <0, 0, -50> } texture { T_Crack4 scale <0.7, 1, 1> rotate <10, 0, -20> finish { phong 1 phong_size 90 } }
+  }
+  texture { T_Grnt22 scale <1.5, 0.7, 0.5> rotate <0, 0, 40> }
+  texture { T_Grnt20a scale <2.5, 2, 0.5> rotate <0, 0, -50> }
+  texture { T_Crack4 scale <0.7, 1, 1> rotate <10, 0, -20> finish { phong 1 phong_size 90 } }
   #declare T_Stone19 = texture {
     T_Grnt26
     scale <1, 0.7, 0.5>
@@ -919,26 +947,39 @@
     T_Grnt27
     scale <0.7, 0.99, 0.7>
     rotate <0, 0, 40>
-  } texture { T_Grnt12a scale <1, 1.3, 2> rotate <0, 0, 40> } texture { T_Grnt20a scale <1.9, 3, 0.5> rotate <0, 0, -50> } texture { T_Crack1 scale <1, 0.6, 1> rotate <10, 0, -20> finish { phong 1 phong_size 90 } }
+  }
+  texture { T_Grnt12a scale <1, 1.3, 2> rotate <0, 0, 40> }
+  texture { T_Grnt20a scale <1.9, 3, 0.5> rotate <0, 0, -50> }
+  texture { T_Crack1 scale <1, 0.6, 1> rotate <10, 0, -20> finish { phong 1 phong_size 90 } }
   #declare T_Stone21 = texture {
     T_Grnt28
     scale <1.3, 2.5, 1.7>
     rotate <0, 0, 40>
-  } texture { T_Grnt22 scale <1, 2, 2> rotate <0, 0, 40> } texture { T_Crack4 scale <1, 0.6, 1> rotate <10, 0, -20> finish { phong 1 phong_size 90 } }
+  }
+  texture { T_Grnt22 scale <1, 2, 2> rotate <0, 0, 40> }
+  texture { T_Crack4 scale <1, 0.6, 1> rotate <10, 0, -20> finish { phong 1 phong_size 90 } }
   #declare T_Stone22 = texture {
     pigment { color Feldspar }
-  } texture { T_Grnt8a scale <1, 2, 2> rotate <0, 0, 40> } texture { T_Grnt22 scale <2, 4, 1.5> rotate <0, 0, -50> } texture { T_Crack4 scale <1, 1, 1> rotate <10, 0, -40> finish { phong 1 phong_size 90 } }
+  }
+  texture { T_Grnt8a scale <1, 2, 2> rotate <0, 0, 40> }
+  texture { T_Grnt22 scale <2, 4, 1.5> rotate <0, 0, -50> }
+  texture { T_Crack4 scale <1, 1, 1> rotate <10, 0, -40> finish { phong 1 phong_size 90 } }
   #declare T_Stone23 = texture {
     T_Grnt29
     scale <1, 1, 2>
     rotate <40, 0, 0>
     rotate <0, 0, 30>
-  } texture { T_Grnt24a scale <2, 1, 2> rotate <40, 0, 0> rotate <0, 0, 30> } texture { T_Crack1 scale <1, 2, 1.5> rotate <0, 0, 40> } texture { pigment { color Yellow transmit 0.9 } finish { phong 1 phong_size 90 } }
+  }
+  texture { T_Grnt24a scale <2, 1, 2> rotate <40, 0, 0> rotate <0, 0, 30> }
+  texture { T_Crack1 scale <1, 2, 1.5> rotate <0, 0, 40> }
+  texture { pigment { color Yellow transmit 0.9 } finish { phong 1 phong_size 90 } }
   #declare T_Stone24 = texture {
     T_Grnt25
     scale <1, 1, 2>
     rotate <0, 0, 50>
     rotate <20, 0, 30>
-  } texture { T_Grnt23a scale <2, 1, 2> rotate <40, 0, 0> rotate <0, 0, -30> } texture { pigment { color Gray transmit 0.8 } finish { phong 1 phong_size 90 } }
+  }
+  texture { T_Grnt23a scale <2, 1, 2> rotate <40, 0, 0> rotate <0, 0, -30> }
+  texture { pigment { color Gray transmit 0.8 } finish { phong 1 phong_size 90 } }
   #version Stones1_Inc_Temp;
 #end

@@ -7,6 +7,8 @@
   #ifdef (View_POV_Include_Stack)
     #debug "including textures.inc\n"
   #end
+
+  // Stones: marbles, agates and granites (colour maps, then the pigments that use them).
   #declare Jade_Map = color_map {
     [0 rgb <0.1, 0.6, 0.1>]
     [0.8 rgb <0, 0.3, 0>]
@@ -49,6 +51,8 @@
     [1 rgb <1, 0.5, 0>]
   }
   #declare Pink_Granite = pigment { granite color_map { Pink_Granite_Map } }
+
+  // A layered stone texture.
   #declare PinkAlabaster = texture {
     pigment {
       bozo
@@ -57,7 +61,10 @@
       scale 0.4
     }
     finish { ambient 0.25 }
-  } texture { pigment { granite color_map { [0 rgbt <0.52, 0.39, 0.39, 1>] [0.9 rgbt <0.52, 0.39, 0.39, 0.5>] [0.9 rgbt <0.42, 0.14, 0.55, 0>] } scale 2 } finish { specular 1 roughness 0.0001 phong 0.25 phong_size 75 brilliance 4 } }
+  }
+  texture { pigment { granite color_map { [0 rgbt <0.52, 0.39, 0.39, 1>] [0.9 rgbt <0.52, 0.39, 0.39, 0.5>] [0.9 rgbt <0.42, 0.14, 0.55, 0>] } scale 2 } finish { specular 1 roughness 0.0001 phong 0.25 phong_size 75 brilliance 4 } }
+
+  // Skies and clouds.
   #declare Blue_Sky_Map = color_map { [0.5 rgb <0.25, 0.25, 0.5>] [0.6 rgb 0.7] [1 rgb 0.3] }
   #declare Blue_Sky = pigment { bozo color_map { Blue_Sky_Map } turbulence 0.3 }
   #declare Bright_Blue_Sky = pigment {
@@ -103,7 +110,11 @@
   #declare Shadow_Clouds = texture {
     pigment { rgb <0.196078, 0.6, 0.8> }
     finish { ambient 0.7 diffuse 0 }
-  } texture { pigment { FBM_Clouds } finish { ambient 1 diffuse 0 } } texture { pigment { FBM_Clouds translate -0.15 * y } finish { ambient 0.6 diffuse 0 } }
+  }
+  texture { pigment { FBM_Clouds } finish { ambient 1 diffuse 0 } }
+  texture { pigment { FBM_Clouds translate -0.15 * y } finish { ambient 0.6 diffuse 0 } }
+
+  // Woods: pigments, then the DMF and other layered wood textures.
   #declare Cherry_Wood = pigment {
     wood
     turbulence 0.3
@@ -183,7 +194,9 @@
       color_map { [0.1 rgb <0.88, 0.6, 0.4>] [0.9 rgb <0.6, 0.4, 0.3>] }
     }
     finish { specular 0.25 roughness 0.05 ambient 0.45 diffuse 0.33 reflection 0.15 }
-  } texture { pigment { wood turbulence <0.1, 0.5, 1> octaves 5 lambda 3.25 scale <0.15, 0.5, 1> color_map { [0 rgbt <0.7, 0.6, 0.4, 0.1>] [0.1 rgbt <0.8, 0.6, 0.3, 0.5>] [0.1 rgbt <0.8, 0.6, 0.3, 0.65>] [0.9 rgbt <0.6, 0.4, 0.2, 0.975>] [1 rgbt <0.6, 0.4, 0.2, 1>] } rotate <5, 10, 5> translate -x * 2 } finish { specular 0.25 roughness 0.0005 ambient 0.1 diffuse 0.33 } } texture { pigment { rgbt <0.75, 0.15, 0, 0.95> } finish { specular 0.25 roughness 0.01 ambient 0 diffuse 0.33 } }
+  }
+  texture { pigment { wood turbulence <0.1, 0.5, 1> octaves 5 lambda 3.25 scale <0.15, 0.5, 1> color_map { [0 rgbt <0.7, 0.6, 0.4, 0.1>] [0.1 rgbt <0.8, 0.6, 0.3, 0.5>] [0.1 rgbt <0.8, 0.6, 0.3, 0.65>] [0.9 rgbt <0.6, 0.4, 0.2, 0.975>] [1 rgbt <0.6, 0.4, 0.2, 1>] } rotate <5, 10, 5> translate -x * 2 } finish { specular 0.25 roughness 0.0005 ambient 0.1 diffuse 0.33 } }
+  texture { pigment { rgbt <0.75, 0.15, 0, 0.95> } finish { specular 0.25 roughness 0.01 ambient 0 diffuse 0.33 } }
   #declare DMFLightOak = pigment {
     wood
     turbulence 0.05
@@ -211,7 +224,8 @@
     }
     finish { crand 0.02 ambient 0.32 diffuse 0.63 phong 0.2 phong_size 10 }
     normal { bumps 0.05 }
-  } texture { pigment { bozo color_map { [0 rgbt <1, 1, 1, 1>] [0.8 rgbt <1, 0.9, 0.8, 0.8>] [1 rgbt <0.3, 0.2, 0.1, 0.4>] } scale 0.25 } }
+  }
+  texture { pigment { bozo color_map { [0 rgbt <1, 1, 1, 1>] [0.8 rgbt <1, 0.9, 0.8, 0.8>] [1 rgbt <0.3, 0.2, 0.1, 0.4>] } scale 0.25 } }
   #declare Yellow_Pine = texture {
     pigment {
       wood
@@ -227,7 +241,8 @@
       scale 0.1
       translate <10, 0, 0>
     }
-  } texture { pigment { wood turbulence 0.01 color_map { [0 rgbt <1, 1, 1, 1>] [0.12 rgbt <0.702, 0.467, 0.118, 0.608>] [0.496 rgbt <1, 1, 1, 1>] [0.701 rgbt <1, 1, 1, 1>] [0.829 rgbt <0.702, 0.467, 0.118, 0.608>] [1 rgbt <1, 1, 1, 1>] } scale 0.5 translate <10, 0, 0> } }
+  }
+  texture { pigment { wood turbulence 0.01 color_map { [0 rgbt <1, 1, 1, 1>] [0.12 rgbt <0.702, 0.467, 0.118, 0.608>] [0.496 rgbt <1, 1, 1, 1>] [0.701 rgbt <1, 1, 1, 1>] [0.829 rgbt <0.702, 0.467, 0.118, 0.608>] [1 rgbt <1, 1, 1, 1>] } scale 0.5 translate <10, 0, 0> } }
   #declare Rosewood = texture {
     pigment {
       bozo
@@ -245,7 +260,8 @@
       translate <10, 0, 0>
     }
     finish { ambient 0.5 diffuse 0.8 }
-  } texture { pigment { wood turbulence 0.04 color_map { [0 rgbt <0.545, 0.349, 0.247, 1>] [0.139 rgbt <0, 0, 0, 0.004>] [0.148 rgbt <0, 0, 0, 0.004>] [0.287 rgbt <0.545, 0.349, 0.247, 1>] [0.443 rgbt <0.545, 0.349, 0.247, 1>] [0.626 rgbt <0, 0, 0, 0.004>] [0.635 rgbt <0, 0, 0, 0.004>] [0.843 rgbt <0.545, 0.349, 0.247, 1>] } scale <0.5, 0.5, 1> translate <10, 0, 0> } finish { ambient 0.5 diffuse 0.8 } }
+  }
+  texture { pigment { wood turbulence 0.04 color_map { [0 rgbt <0.545, 0.349, 0.247, 1>] [0.139 rgbt <0, 0, 0, 0.004>] [0.148 rgbt <0, 0, 0, 0.004>] [0.287 rgbt <0.545, 0.349, 0.247, 1>] [0.443 rgbt <0.545, 0.349, 0.247, 1>] [0.626 rgbt <0, 0, 0, 0.004>] [0.635 rgbt <0, 0, 0, 0.004>] [0.843 rgbt <0.545, 0.349, 0.247, 1>] } scale <0.5, 0.5, 1> translate <10, 0, 0> } finish { ambient 0.5 diffuse 0.8 } }
   #declare Sandalwood = texture {
     pigment {
       bozo
@@ -262,7 +278,10 @@
       scale <0.2, 0.2, 1>
       scale 2
     }
-  } texture { pigment { bozo turbulence 0.8 color_map { [0 rgbt <0.682, 0.604, 0.38, 1>] [0.087 rgbt <0.761, 0.694, 0.6, 0.02>] [0.226 rgbt <0.635, 0.553, 0.325, 1>] [0.348 rgbt <0.761, 0.694, 0.6, 0.02>] [0.496 rgbt <0.682, 0.604, 0.38, 1>] [0.565 rgbt <0.761, 0.694, 0.6, 0.02>] [0.661 rgbt <0.682, 0.604, 0.38, 1>] [0.835 rgbt <0.761, 0.694, 0.6, 0.02>] [1 rgbt <0.682, 0.604, 0.38, 1>] } scale 0.4 } }
+  }
+  texture { pigment { bozo turbulence 0.8 color_map { [0 rgbt <0.682, 0.604, 0.38, 1>] [0.087 rgbt <0.761, 0.694, 0.6, 0.02>] [0.226 rgbt <0.635, 0.553, 0.325, 1>] [0.348 rgbt <0.761, 0.694, 0.6, 0.02>] [0.496 rgbt <0.682, 0.604, 0.38, 1>] [0.565 rgbt <0.761, 0.694, 0.6, 0.02>] [0.661 rgbt <0.682, 0.604, 0.38, 1>] [0.835 rgbt <0.761, 0.694, 0.6, 0.02>] [1 rgbt <0.682, 0.604, 0.38, 1>] } scale 0.4 } }
+
+  // Glasses: textures by name, each with its material M_* (texture and interior).
   #declare Glass_Finish = finish {
     specular 1
     roughness 0.001
@@ -324,6 +343,8 @@
   #declare Vicks_Bottle_Glass = texture { NBglass pigment { rgbf <0.1, 0.15, 0.5, 0.9> } }
   #declare M_Vicks_Bottle_Glass =
     material { texture { Vicks_Bottle_Glass } interior { Glass_Interior } }
+
+  // Metals: finishes, textures and the polished, brushed and rusty variants.
   #declare Metal =
     finish { metallic ambient 0.2 diffuse 0.7 brilliance 6 reflection 0.25 phong 0.75 phong_size 80 }
   #declare Chrome_Texture = texture {
@@ -429,6 +450,8 @@
   #declare Gold_Nugget = texture { pigment { rgb <0.5, 0.35, 0.25> } finish { Metallic_Finish } }
   #declare Aluminum = texture { pigment { rgb <0.55, 0.5, 0.45> } finish { Metallic_Finish } }
   #declare Bright_Bronze = texture { pigment { rgb <0.36, 0.28, 0.2> } finish { Metallic_Finish } }
+
+  // Miscellaneous: stripes, gradients, water, cork, lightning and a star field.
   #declare Candy_Cane = pigment {
     gradient x + y
     color_map { [0.25 rgb <1, 0, 0>] [0.25 rgb <1, 1, 1>] [0.75 rgb <1, 1, 1>] [0.75 rgb <1, 0, 0>] }

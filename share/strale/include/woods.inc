@@ -7,6 +7,8 @@
     #debug "including woods.inc\n"
   #end
   #include "woodmaps.inc"
+
+  // Grain pigments: an inner (A) and an outer, more turbulent (B) layer for each wood.
   #declare P_WoodGrain1A = pigment { wood turbulence 0.04 octaves 3 scale <0.05, 0.05, 1> }
   #declare P_WoodGrain1B = pigment {
     wood
@@ -174,6 +176,8 @@
     rotate x * 4
   }
   #declare P_WoodGrain19B = pigment { bozo color_map { M_Wood19B } scale <0.013, 0.013, 0.75> }
+
+  // Textures T_Wood1..35: each is the A layer coloured by its woodmaps.inc map, under the B layer.
   #declare T_Wood1 = texture {
     pigment { P_WoodGrain1A color_map { M_Wood1A } }
   } texture { pigment { P_WoodGrain1B color_map { M_Wood1B } } }
@@ -335,7 +339,8 @@
   }
   #declare T_Wood34 = texture {
     T_Wood32
-  } texture { pigment { onion turbulence 0.2125 colour_map { [0.225 color rgbt <1, 0.53333, 0.11767, 0.4875>] [0.35 color rgbt <0.66275, 0.28617, 0.00001, 0.725>] [0.5 color rgbt <1.0001, 0.53333, 0.11765, 0.5745>] [0.625 color rgbt <0.662775, 0.28627, 0.00005, 0.6875>] [0.75 color rgbt <1.0002, 0.53333, 0.11755, 0.5275>] [0.875 color rgbt <0.662755, 0.28629, 0.00001, 0.3795>] [1 color rgbt <1, 0.53333, 0.11665, 0.6165>] } scale <0.225, 0.2, 1.15> } }
+  }
+  texture { pigment { onion turbulence 0.2125 colour_map { [0.225 color rgbt <1, 0.53333, 0.11767, 0.4875>] [0.35 color rgbt <0.66275, 0.28617, 0.00001, 0.725>] [0.5 color rgbt <1.0001, 0.53333, 0.11765, 0.5745>] [0.625 color rgbt <0.662775, 0.28627, 0.00005, 0.6875>] [0.75 color rgbt <1.0002, 0.53333, 0.11755, 0.5275>] [0.875 color rgbt <0.662755, 0.28629, 0.00001, 0.3795>] [1 color rgbt <1, 0.53333, 0.11665, 0.6165>] } scale <0.225, 0.2, 1.15> } }
   #declare T_Wood35 = texture {
     pigment {
       wood
@@ -353,6 +358,7 @@
       }
       scale <0.25, 0.225, 1>
     }
-  } texture { pigment { wood scale 1.01275 turbulence 0.0435 omega 0.65 lambda 3.15 color_map { [0.2 color rgbt <0.56695, 0.17347, 0, 0.825>] [0.35 color rgbt <0.96471, 0.5451, 0.22753, 0.771>] [0.4 color rgbt <0.56341, 0.17547, 0, 0.915>] [0.615 color rgbt <0.96472, 0.5451, 0.22553, 0.759>] [0.7 color rgbt <0.56671, 0.17687, 0, 0.792>] [0.85 color rgbt <0.96485, 0.5451, 0.22453, 0.8975>] [1 color rgbt <0.56478, 0.17247, 0, 0.975>] } scale <0.225, 0.2725, 1> translate <-0.35, 0.095, 1.25> } }
+  }
+  texture { pigment { wood scale 1.01275 turbulence 0.0435 omega 0.65 lambda 3.15 color_map { [0.2 color rgbt <0.56695, 0.17347, 0, 0.825>] [0.35 color rgbt <0.96471, 0.5451, 0.22753, 0.771>] [0.4 color rgbt <0.56341, 0.17547, 0, 0.915>] [0.615 color rgbt <0.96472, 0.5451, 0.22553, 0.759>] [0.7 color rgbt <0.56671, 0.17687, 0, 0.792>] [0.85 color rgbt <0.96485, 0.5451, 0.22453, 0.8975>] [1 color rgbt <0.56478, 0.17247, 0, 0.975>] } scale <0.225, 0.2725, 1> translate <-0.35, 0.095, 1.25> } }
   #version Woods_Inc_Temp;
 #end
