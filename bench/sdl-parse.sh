@@ -7,7 +7,7 @@
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 runs=${1:-3}
-strale=${2:-${STRALE:-$root/build/src/app/strale/strale}}
+strale=$(realpath "${2:-${STRALE:-$root/build/src/app/strale/strale}}")
 povray=${POVRAY:-povray}
 [[ -x $strale ]] || { echo "no strale at $strale (give its path as the second argument)"; exit 2; }
 tmp=$(mktemp -d)

@@ -25,7 +25,7 @@ if [[ ${1:-} == --refresh ]]; then
   exit 0
 fi
 
-strale=${1:-$root/build-proof/src/app/strale/strale}
+strale=$(realpath "${1:-$root/build/src/app/strale/strale}")
 match=0 differ=0 pending_lines=0 failed=0
 for f in "$dir"/*.pov; do
   name=$(basename "$f" .pov)
@@ -34,7 +34,8 @@ for f in "$dir"/*.pov; do
   (cd "$tmp/run" && "$strale" --parse-only +I"$name.pov" +GD"$tmp/$name.txt" >"$tmp/$name.log" 2>&1)
   [[ -f $tmp/$name.txt ]] || : >"$tmp/$name.txt"
   # Line-by-line agreement, counted over the expected lines.
-  same=$(paste -d '\001' "$expected" "$tmp/$name.txt" | awk -F '\001' '$1 == $2' | wc -l)
+  same=$(awk 'NR == FNR { want[FNR] = $0; next } (FNR in want) && want[FNR] == $0' \
+    "$expected" "$tmp/$name.txt" | wc -l)
   total=$(wc -l <"$expected")
   reason=$(sed -n "s/^$name\.pov *| *//p" "$dir/pending.txt" 2>/dev/null)
   if [[ -n $reason ]]; then

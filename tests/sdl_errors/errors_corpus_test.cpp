@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cctype>
 #include <cstdio>
 #include <fstream>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -73,6 +75,11 @@ bool names_place(const std::string& text, const std::string& place, size_t from 
       return true;
   }
   return false;
+}
+
+// Names the case in gtest's messages instead of dumping its bytes.
+void PrintTo(const ErrorCase& c, std::ostream* os) {
+  *os << c.scene;
 }
 
 class ErrorCorpus : public testing::TestWithParam<ErrorCase> {};

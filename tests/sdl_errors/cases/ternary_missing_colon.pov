@@ -1,1 +1,1 @@
-#declare A = 1 ? 2 3;
+#declare A = (1 ? 2 3);
