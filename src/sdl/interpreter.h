@@ -126,6 +126,8 @@ class Interpreter {
   void note_unsupported(const Token& t, const std::string& what);
   bool parse_mesh_object(const Token& kw, scene::Object& o);  // mesh_objects.cpp
   bool parse_mesh_modifier(const Token& t, scene::Object& o);
+  bool is_mesh_file_start(const Token& t);  // an undeclared identifier named mesh_file
+  Value parse_mesh_file_object(const Token& name);
 
  private:
   friend struct StreamOps;

@@ -1,6 +1,7 @@
 // POV-Ray 3.7's mesh and mesh2, and Strale's nurbs_surface, subdivision_surface and mesh_file
 // objects (docs/scene-objects.md). The words inside Strale's blocks (degree, knots_u, levels, ...)
-// are matched by name, not reserved, so scenes that use them as identifiers keep working.
+// and mesh_file are matched by name, not reserved, so scenes that use them as identifiers keep
+// working.
 #include <cmath>
 
 #include "sdl/interpreter.h"
@@ -171,14 +172,6 @@ bool Interpreter::parse_mesh_object(const Token& kw, scene::Object& o) {
     o.shape = std::move(m);
     return true;
   }
-  if (kw.is(Kw::k_mesh_file)) {
-    scene::Mesh m;
-    std::string name = parse_string();
-    std::string path = find_include(name, kw.file);
-    m.file = path.empty() ? name : path;
-    o.shape = std::move(m);
-    return true;
-  }
   if (kw.is(Kw::k_nurbs_surface)) {
     scene::NurbsSurface s;
     std::vector<scene::Vec3> pts;
@@ -275,7 +268,7 @@ bool Interpreter::parse_mesh_object(const Token& kw, scene::Object& o) {
           }
           s.faces.push_back(std::move(f));
         });
-      } else if (t.is(Kw::k_mesh_file)) {
+      } else if (name_is(t, "mesh_file")) {
         std::string name = parse_string();
         std::string path = find_include(name, t.file);
         s.mesh_file = path.empty() ? name : path;
@@ -318,6 +311,26 @@ bool Interpreter::parse_mesh_object(const Token& kw, scene::Object& o) {
     return true;
   }
   return false;
+}
+
+// mesh_file { "file" modifiers }: not a reserved word, because POV-Ray scenes use mesh_file as an
+// identifier (POV-Ray's own meshcam_stereo_demo.pov does); once declared, the name is theirs.
+bool Interpreter::is_mesh_file_start(const Token& t) {
+  return t.kind == Tok::Ident && ident_name(t) == "mesh_file" && !lookup(t.index);
+}
+
+Value Interpreter::parse_mesh_file_object(const Token& name) {
+  expect_lbrace("mesh_file");
+  NestGuard guard(*this, name);
+  auto o = std::make_shared<scene::Object>();
+  o->where = where(name);
+  scene::Mesh m;
+  std::string file = parse_string();
+  std::string path = find_include(file, name.file);
+  m.file = path.empty() ? file : path;
+  o->shape = std::move(m);
+  parse_object_mods(*o, name);
+  return Value::of(ValueType::Object, scene::ObjectPtr(o));
 }
 
 // Modifiers that only meshes take: inside_vector after other modifiers, uv_mapping.

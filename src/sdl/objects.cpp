@@ -38,7 +38,7 @@ bool is_unsupported_shape(Kw k) {
 }  // namespace
 
 bool Interpreter::is_object_start(const Token& t) {
-  if (t.kind != Tok::Keyword) return false;
+  if (t.kind != Tok::Keyword) return is_mesh_file_start(t);
   switch (t.kw()) {
     case Kw::k_sphere:
     case Kw::k_plane:
@@ -57,7 +57,6 @@ bool Interpreter::is_object_start(const Token& t) {
     case Kw::k_light_source:
     case Kw::k_mesh:  // mesh_objects.cpp, with Strale's three below
     case Kw::k_mesh2:
-    case Kw::k_mesh_file:
     case Kw::k_nurbs_surface:
     case Kw::k_subdivision_surface:
       return true;
@@ -220,6 +219,7 @@ void Interpreter::parse_clip_or_bound(scene::Object& o, const Token& kw, bool cl
 
 Value Interpreter::parse_object(const Token& kw) {
   if (kw.is(Kw::k_light_source)) return parse_light(kw);
+  if (kw.kind == Tok::Ident) return parse_mesh_file_object(kw);  // mesh_objects.cpp
   if (Token t = next(); !t.is(Sym::LBrace))
     fail(t, "expected '{' after " + std::string(keyword_name(kw.kw())) + ", found " + describe(t));
   NestGuard guard(*this, kw);

@@ -20,8 +20,8 @@ Interpreter::Interpreter(const ParseOptions& options) : options_(options) {
 }
 
 void Interpreter::parse_top_level(const Token& t) {
-  if (t.kind == Tok::Keyword) {
-    switch (t.kw()) {
+  if (t.kind == Tok::Keyword || is_mesh_file_start(t)) {  // mesh_file: Strale's, not reserved
+    switch (t.kind == Tok::Keyword ? t.kw() : Kw::count_) {
       case Kw::k_camera:
         scene_.camera = parse_camera(t)->camera;
         return;

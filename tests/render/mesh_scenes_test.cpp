@@ -106,6 +106,17 @@ TEST(MeshScenes, MeshFileIsAnObject) {
   EXPECT_EQ(im.at(2, 2).r, 0.0f);
 }
 
+TEST(MeshScenes, MeshFileStaysAnIdentifierForPovRayScenes) {
+  // POV-Ray's meshcam_stereo_demo.pov declares mesh_file; Strale must not reserve the name.
+  image::Image im = render_text(
+      "#declare mesh_file = 0.5;\n"
+      "camera { location -5*z look_at 0 }\n"
+      "light_source { <0, 0, -10> color rgb 1 }\n"
+      "sphere { 0, 1 pigment { rgb mesh_file } finish { ambient 0 diffuse 1 } }\n",
+      20, 20);
+  EXPECT_GT(im.at(10, 10).r, 0.2);
+}
+
 TEST(MeshScenes, BadMeshDataNamesTheObject) {
   const std::string bad =
       "camera { location -5*z look_at 0 }\n"
