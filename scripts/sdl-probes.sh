@@ -31,7 +31,7 @@ for f in "$dir"/*.pov; do
   name=$(basename "$f" .pov)
   expected=$dir/expected/$name.txt
   [[ -f $expected ]] || { echo "$name: no expected output (run --refresh)"; failed=1; continue; }
-  (cd "$tmp/run" && "$strale" --parse-only +I"$name.pov" +GD"$tmp/$name.txt" >"$tmp/$name.log" 2>&1)
+  (cd "$tmp/run" && "$strale" --parse-only +W16 +H16 +I"$name.pov" +GD"$tmp/$name.txt" >"$tmp/$name.log" 2>&1)
   [[ -f $tmp/$name.txt ]] || : >"$tmp/$name.txt"
   # Line-by-line agreement, counted over the expected lines.
   same=$(awk 'NR == FNR { want[FNR] = $0; next } (FNR in want) && want[FNR] == $0' \

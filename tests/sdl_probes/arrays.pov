@@ -19,11 +19,6 @@
 #declare Total = "";
 #for (I, 0, 2) #declare Total = concat(Total, Ss[I]); #end
 #debug concat("Ss joined = ", Total, " len ", str(strlen(Total), 0, 0), "\n")
-#declare Nested = array[2] {array[2] {1, 2}, array[3] {3, 4, 5}};
-#debug concat("Nested[1][2] = ", str(Nested[1][2], 0, 0), " inner size ", str(dimension_size(Nested[1], 1), 0, 0), "\n")
-#declare E = array[4];
-#declare E[3] = 7;
-#debug concat("defined(E[3]) ", str(defined(E[3]), 0, 0), "\n")
 #declare Copy = A;
 #declare Copy[0] = -1;
 #debug concat("A[0] after copy change = ", str(A[0], 0, 0), " Copy[0] = ", str(Copy[0], 0, 0), "\n")

@@ -4,7 +4,12 @@
 #declare Fmts = array[6][2] { {0, 0}, {0, 3}, {8, 2}, {-8, 4}, {0, -1}, {12, 9} };
 #for (I, 0, 11)
   #declare Line = concat("v", str(I, 0, 0), ":");
-  #for (F, 0, 5)
+  #for (F, 0, 2)
+    #declare Line = concat(Line, " [", str(Vals[I], Fmts[F][0], Fmts[F][1]), "]");
+  #end
+  #debug concat(Line, "\n")
+  #declare Line = concat("v", str(I, 0, 0), "'");
+  #for (F, 3, 5)
     #declare Line = concat(Line, " [", str(Vals[I], Fmts[F][0], Fmts[F][1]), "]");
   #end
   #debug concat(Line, "\n")

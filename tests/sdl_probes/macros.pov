@@ -45,7 +45,7 @@ ArrFill(Squares)
 #macro Depth(N) #if (N > 0) Depth(N - 1) #else 0 #end #end
 #debug concat("Depth(50) = ", str(Depth(50), 0, 0), "\n")
 #macro MakeSphere(R) sphere { 0, R } #end
-#declare O = MakeSphere(2);
+#declare O = MakeSphere(2)
 #debug concat("max_extent(MakeSphere(2)).x = ", str(max_extent(O).x, 0, 3), "\n")
 #macro Inner(X) (X + 100) #end
 #macro Outer(X) Inner(X * 2) #end

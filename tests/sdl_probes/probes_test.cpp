@@ -62,7 +62,8 @@ TEST_P(Probe, DebugOutputEqualsPovRay) {
   const fs::path out = fs::path(STRALE_PROBES_OUT) / (name + ".debug.txt");
   fs::remove(out);
   const std::string cmd = std::string("cd '") + STRALE_PROBES_DIR + "' && '" + STRALE_EXE +
-                          "' --parse-only +I" + name + ".pov +GD'" + out.string() + "' 2>&1";
+                          "' --parse-only +W16 +H16 +I" + name + ".pov +GD'" + out.string() +
+                          "' 2>&1";
   std::FILE* p = popen(cmd.c_str(), "r");
   ASSERT_NE(p, nullptr);
   std::string log;

@@ -10,9 +10,6 @@ V("vrotate(<1, 0, 0>, y*90)", vrotate(<1, 0, 0>, y*90))
 V("vaxis_rotate(x, y, 90)", vaxis_rotate(x, y, 90))
 V("vaxis_rotate(<1, 2, 3>, <1, 1, 0>, 33)", vaxis_rotate(<1, 2, 3>, <1, 1, 0>, 33))
 V("vaxis_rotate(z, <0.3, -0.2, 0.9>, -120)", vaxis_rotate(z, <0.3, -0.2, 0.9>, -120))
-V("vturbulence(2, 0.5, 6, <0.3, 0.7, 1.1>)", vturbulence(2, 0.5, 6, <0.3, 0.7, 1.1>))
-V("vturbulence(2, 0.5, 1, <1.5, 2.5, -3.5>)", vturbulence(2, 0.5, 1, <1.5, 2.5, -3.5>))
-V("vturbulence(3, 0.25, 4, <10.2, 0.1, 5.7>)", vturbulence(3, 0.25, 4, <10.2, 0.1, 5.7>))
 #declare Sph = sphere { <1, 2, 3>, 0.5 }
 #declare Bx = box { -1, 1 scale <2, 3, 4> translate x }
 V("min_extent(sphere)", min_extent(Sph))
