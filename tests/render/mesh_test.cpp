@@ -10,7 +10,9 @@
 #include "render/build.h"
 #include "render/build_surfaces.h"
 #include "shapes/box.h"
+#include "shapes/csg.h"
 #include "shapes/mesh.h"
+#include "shapes/sphere.h"
 
 using namespace strale;
 using math::Vec3;
@@ -82,6 +84,40 @@ TEST(MeshShape, BoxMeshMatchesBoxPrimitive) {
   // Without inside_vector a mesh has no inside.
   shapes::Mesh open(render::mesh_input(box_mesh(), {}, here(1)));
   EXPECT_FALSE(open.inside({0, 0, 0}));
+}
+
+// A mesh with inside_vector is a solid in CSG: box-mesh minus a sphere hits where the box
+// primitive minus the same sphere does.
+TEST(MeshShape, SolidMeshInCsgDifference) {
+  scene::Mesh m = box_mesh();
+  m.inside_vector = Vec3{0.2, 0.9, 0.3};
+  auto make = [&](bool mesh) {
+    std::vector<std::unique_ptr<shapes::Shape>> kids;
+    if (mesh)
+      kids.push_back(std::make_unique<shapes::Mesh>(render::mesh_input(m, {}, here(1))));
+    else
+      kids.push_back(std::make_unique<shapes::Box>(Vec3{-1, -1, -1}, Vec3{1, 1, 1}));
+    auto sphere = std::make_unique<shapes::Sphere>(Vec3{1, 1, -1}, 1.2);
+    sphere->inverted = true;
+    kids.push_back(std::move(sphere));
+    return std::make_unique<shapes::Csg>(shapes::CsgOp::Intersection, std::move(kids));
+  };
+  auto a = make(true), b = make(false);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.2, 1.2);
+  int hits = 0;
+  for (int i = 0; i < 5000; ++i) {
+    Vec3 o = random_unit(rng) * 5.0;
+    math::Ray ray{o, normalize(Vec3{u(rng), u(rng), u(rng)} - o)};
+    shapes::Hit ha, hb;
+    bool fa = a->intersect(ray, shapes::kMinT, 1e30, ha);
+    bool fb = b->intersect(ray, shapes::kMinT, 1e30, hb);
+    ASSERT_EQ(fa, fb) << i;
+    if (!fa) continue;
+    ++hits;
+    EXPECT_NEAR(ha.t, hb.t, 1e-9);
+  }
+  EXPECT_GT(hits, 1000);
 }
 
 TEST(MeshShape, BoxMeshAllHitsAndTransform) {
