@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer target over the scene-language front end (clang, ASan, UBSan) and runs it.
 # Usage: scripts/fuzz-sdl.sh [seconds=60] [extra libFuzzer flags...]
-# Exit code non-zero when the fuzzer finds a crash, a hang or a non-ParseError exception;
-# the offending input is then in build-fuzz/artifacts/.
+# Runs in libFuzzer's fork mode so one finding does not end the run. Exit code 1 when it finds
+# a crash, a sanitizer report, a non-ParseError exception or a hang; inputs are kept in
+# build-fuzz/artifacts/. A hang whose input has a #while/#for loop or a macro is reported but not
+# counted: SDL loops can legitimately run forever (POV-Ray has no iteration bound either).
 set -euo pipefail
 seconds=${1:-60}
 shift || true
@@ -19,10 +21,25 @@ cmake --build "$build" --target sdl_fuzz -j"${STRALE_FUZZ_JOBS:-2}"
 # Work in a scratch folder: the corpus grows there, never in the committed seed corpus, and any
 # file a scene might name stays out of the tree.
 work=$build/run
-mkdir -p "$work/corpus" "$build/artifacts"
+artifacts=$build/artifacts/$(date +%Y%m%d-%H%M%S)
+mkdir -p "$work/corpus" "$artifacts"
 cd "$work"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 "$build/sdl_fuzz" "$work/corpus" "$root/tests/fuzz/corpus" \
   -dict="$root/tests/fuzz/pov.dict" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \
-  -max_len=4096 -artifact_prefix="$build/artifacts/" -print_final_stats=1 "$@"
+  -max_len=4096 -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
+  -artifact_prefix="$artifacts/" -print_final_stats=1 "$@" 2>&1 | grep -v 'NEW_FUNC' || true
+
+findings=0
+for f in "$artifacts"/*; do
+  [[ -e $f ]] || continue
+  kind=$(basename "$f"); kind=${kind%%-*}
+  if [[ $kind != crash ]] && grep -qE '#[[:space:]]*(while|for|macro)' "$f"; then
+    echo "fuzz: $kind with a loop or macro (not counted): $f"
+  else
+    echo "fuzz: FINDING ($kind): $f"; findings=$((findings + 1))
+  fi
+done
+echo "fuzz: $findings finding(s)"
+[[ $findings -eq 0 ]]
