@@ -206,7 +206,7 @@ TEST(Render, UnsupportedFeaturesWarnOncePerName) {
   scene::Scene s = flat_scene(1, 0);
   s.unsupported = {"media at a.pov:3:1", "media at a.pov:3:1", "fog at a.pov:9:2"};
   auto o = std::make_shared<scene::Object>();
-  o->shape = scene::Unsupported{"isosurface"};
+  o->shape = scene::Unsupported{"isosurface", {}};
   s.objects.push_back(o);
   s.objects.push_back(o);
   std::vector<std::string> warnings;
