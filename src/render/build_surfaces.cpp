@@ -205,7 +205,10 @@ MeshInput subdivision_input(const scene::SubdivisionSurface& s, const Transform&
     mesh::SubdivisionOptions opt;
     opt.scheme = s.scheme == scene::SubdivisionScheme::Loop ? mesh::Scheme::Loop
                                                             : mesh::Scheme::CatmullClark;
-    list = mesh::subdivision_surface(control, opt, s.levels, s.limit);
+    int levels = s.levels;
+    if (s.max_edge_length > 0)
+      levels = mesh::levels_for_edge_length(control, s.max_edge_length, s.levels);
+    list = mesh::subdivision_surface(control, opt, levels, s.limit);
   } catch (const mesh::MeshError& e) {
     fail(where, std::string("subdivision_surface: ") + e.what());
   } catch (const meshio::MeshIoError& e) {

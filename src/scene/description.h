@@ -168,6 +168,9 @@ struct SubdivisionSurface {
   std::string mesh_file;  // resolved path, when read from a file
   SubdivisionScheme scheme = SubdivisionScheme::CatmullClark;
   int levels = 3;
+  // > 0: adaptive, the fewest levels (at most `levels`) after which every control edge, halved
+  // per level, is at most this long in object units.
+  double max_edge_length = 0;
   std::vector<SubdivisionCrease> creases;
   bool limit = true;
 };

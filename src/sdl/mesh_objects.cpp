@@ -283,6 +283,10 @@ bool Interpreter::parse_mesh_object(const Token& kw, scene::Object& o) {
       } else if (name_is(t, "levels")) {
         Token at = peek();
         s.levels = whole(*this, at, parse_float(), "levels", 0, 8);
+      } else if (name_is(t, "max_edge")) {
+        Token at = peek();
+        s.max_edge_length = parse_float();
+        if (!(s.max_edge_length > 0)) fail(at, "max_edge must be > 0");
       } else if (name_is(t, "crease")) {
         // crease { a, b, sharpness }: the control edge joining vertices a and b.
         expect_lbrace("crease");

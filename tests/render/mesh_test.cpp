@@ -246,6 +246,22 @@ TEST(MeshShape, NurbsSphereMatchesRadius) {
   }
 }
 
+// Adaptive levels: a cube of side 2 needs three halvings for edges of at most 0.25, so it gets
+// 6 * 4^3 quads (two triangles each) whatever larger cap is given.
+TEST(MeshShape, SubdivisionMaxEdgeChoosesLevels) {
+  scene::SubdivisionSurface s;
+  for (int i = 0; i < 8; ++i)
+    s.points.push_back({i & 1 ? 1.0 : -1.0, i & 2 ? 1.0 : -1.0, i & 4 ? 1.0 : -1.0});
+  s.faces = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  s.levels = 6;
+  s.max_edge_length = 0.25;
+  shapes::Mesh m(render::subdivision_input(s, {}, here(1)));
+  EXPECT_EQ(m.triangle_count(), 6u * 64 * 2);
+  s.levels = 2;  // the cap wins
+  shapes::Mesh capped(render::subdivision_input(s, {}, here(1)));
+  EXPECT_EQ(capped.triangle_count(), 6u * 16 * 2);
+}
+
 TEST(MeshShape, ErrorsNameTheObject) {
   scene::Mesh m = box_mesh();
   m.faces[3] = {0, 1, 99};
