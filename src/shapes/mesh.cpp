@@ -23,6 +23,7 @@ class MeshPart final : public Shape {
 
 constexpr std::uint32_t kLeafSize = 4;
 constexpr int kBins = 12;
+constexpr int kMaxDepth = 100;
 
 struct RayBox {
   Vec3 origin, inv;
@@ -94,7 +95,7 @@ void Mesh::build_bvh() {
   }
   if (n == 0) return;
   nodes_.reserve(2 * n / kLeafSize + 1);
-  build_node(order, boxes, centroids, 0, n);
+  build_node(order, boxes, centroids, 0, n, 0);
   bvh_tris_.reserve(n);
   for (std::uint32_t i : order) {
     const MeshTriangle& t = tris_[i];
@@ -106,8 +107,8 @@ void Mesh::build_bvh() {
 // Binned surface-area heuristic on the centroids' longest axis; falls back to a median split
 // when all centroids coincide or no split pays.
 std::uint32_t Mesh::build_node(std::vector<std::uint32_t>& order, std::vector<BBox>& boxes,
-                               std::vector<Vec3>& centroids, std::uint32_t begin,
-                               std::uint32_t end) {
+                               std::vector<Vec3>& centroids, std::uint32_t begin, std::uint32_t end,
+                               int depth) {
   std::uint32_t idx = static_cast<std::uint32_t>(nodes_.size());
   nodes_.push_back({});
   BBox box, cbox;
@@ -117,7 +118,9 @@ std::uint32_t Mesh::build_node(std::vector<std::uint32_t>& order, std::vector<BB
   }
   nodes_[idx].box = box;
   std::uint32_t count = end - begin;
-  if (count <= kLeafSize) {
+  // Depth bound: the traversal stack holds 128 entries; a deeper tree is only possible for
+  // pathological input, which then gets a big leaf instead.
+  if (count <= kLeafSize || depth >= kMaxDepth) {
     nodes_[idx].first = begin;
     nodes_[idx].count = count;
     return idx;
@@ -170,8 +173,8 @@ std::uint32_t Mesh::build_node(std::vector<std::uint32_t>& order, std::vector<BB
                        });
     }
   }
-  build_node(order, boxes, centroids, begin, mid);
-  std::uint32_t right = build_node(order, boxes, centroids, mid, end);
+  build_node(order, boxes, centroids, begin, mid, depth + 1);
+  std::uint32_t right = build_node(order, boxes, centroids, mid, end, depth + 1);
   nodes_[idx].first = right;
   nodes_[idx].count = 0;
   return idx;
@@ -196,7 +199,7 @@ void Mesh::traverse(const Ray& ray, double tmin, double& tmax, F&& f) const {
       if (tl != BBox::kInf && tr != BBox::kInf) {
         // Nearer child first; the other waits on the stack.
         if (tr < tl) std::swap(l, r);
-        if (sp < 128) stack[sp++] = r;
+        stack[sp++] = r;  // depth <= kMaxDepth < 128
         idx = l;
         continue;
       }

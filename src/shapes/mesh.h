@@ -82,7 +82,8 @@ class Mesh final : public Shape {
   };
   void build_bvh();
   std::uint32_t build_node(std::vector<std::uint32_t>& order, std::vector<BBox>& boxes,
-                           std::vector<Vec3>& centroids, std::uint32_t begin, std::uint32_t end);
+                           std::vector<Vec3>& centroids, std::uint32_t begin, std::uint32_t end,
+                           int depth);
   // Visits every triangle whose leaf box the ray enters before `tmax` (which f may lower).
   template <class F>
   void traverse(const Ray& ray, double tmin, double& tmax, F&& f) const;
