@@ -43,7 +43,7 @@ for name in "${names[@]}"; do
   PROBE_OURS_DIR="$ours" PROBE_SIZE_FILE="$tmp/size" python3 "$here/tests/includes/make-probe.py" "$theirs" "$name" \
       "$here/tests/includes/calls" >"$tmp/probe.pov" 2>"$tmp/coverage" || {
     echo "FAIL $name: probe generation failed"; failed=1; continue; }
-  read -r cols rows <"$tmp/size"
+  read -r cols rows skies <"$tmp/size"
   w=$((cols * 32)); h=$((rows * 32))
   ok=1
   if grep -q "^MISSING" "$tmp/coverage"; then
@@ -68,6 +68,18 @@ for name in "${names[@]}"; do
       if ! cmp -s "$out" "$tmp/ours/$(basename "$out")"; then
         echo "FAIL $name: written file $(basename "$out") differs"; ok=0
       fi
+    done
+    # each sky_sphere alone, seen by the same camera (clock selects it)
+    for ((k = 1; k <= skies; k++)); do
+      for side in ours theirs; do
+        (cd "$tmp/$side" && timeout 300 "$povray" +Iprobe.pov +Osky$k.ppm +FP -D -A +W96 +H72 \
+            +K$k -GA +L"$tmp/$side" >/dev/null 2>&1) || { echo "FAIL $name: sky render $k failed ($side)"; ok=0; }
+      done
+      sky="$(python3 "$here/tests/includes/psnr.py" "$tmp/theirs/sky$k.ppm" "$tmp/ours/sky$k.ppm")"
+      case "$sky" in
+        identical*) ;;
+        *) echo "FAIL $name: sky_sphere $k differs: $sky"; ok=0 ;;
+      esac
     done
     if ! cmp -s "$tmp/theirs/probe.ppm" "$tmp/ours/probe.ppm"; then
       psnr="$(python3 "$here/tests/includes/psnr.py" "$tmp/theirs/probe.ppm" "$tmp/ours/probe.ppm" $cols)"

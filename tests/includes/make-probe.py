@@ -188,6 +188,9 @@ def probe(name, kind, original, tiles):
                    f'#end\n')
     elif kind in ("object", "surface"):
         out.append(f'Probe_Object({name}, "{name}", {int(kind == "object")})\n')
+    elif kind == "sky_sphere":
+        tiles.append((name, kind))
+        return "tile"
     elif kind in TILES or kind == "colour_map":
         tiles.append((name, kind))
         return "tile"
@@ -293,11 +296,18 @@ def main():
     macros = [m for m in macros if not re.search(r"#\s*undef\s+" + m + r"\b", original)]
     called = [m for m in macros if re.search(r"\b" + m + r"\s*\(", calls)]
     cols = 12
-    rows = max(1, (len(tiles) + cols - 1) // cols)
+    rows = max(1, (len([t for t in tiles if t[1] != "sky_sphere"]) + cols - 1) // cols)
     out.append(f"// image: {cols} x {rows} tiles\n")
+    out.append("#if (clock >= 1) camera { angle 150 location 0 look_at <0, 0.5, 1> } #else\n")
     out.append(f"camera {{ orthographic location <{(cols - 1) / 2}, {-(rows - 1) / 2}, -10> "
-               f"direction z right {cols} * x up {rows} * y }}\n")
+               f"direction z right {cols} * x up {rows} * y }}\n#end\n")
     out.append("light_source { <-20, 30, -40> rgb 1 }\nlight_source { <30, 10, -20> rgb 0.4 }\n")
+    skies = [n for n, k in tiles if k == "sky_sphere"]
+    tiles = [(n, k) for n, k in tiles if k != "sky_sphere"]
+    # clock 0 draws the tiles; clock i >= 1 draws sky sphere i alone (the script renders each)
+    for i, n in enumerate(skies):
+        out.append(f"#if (clock = {i + 1}) sky_sphere {{ {n} }} #end\n")
+    out.append("#if (clock = 0)\n")
     out.append("plane { z, 2 pigment { checker rgb 0.2 rgb 0.9 scale 0.25 } finish { ambient 0.3 } }\n")
     out.append("background { rgb <0.1, 0.2, 0.3> }\n")
     for i, (n, k) in enumerate(tiles):
@@ -305,6 +315,7 @@ def main():
         if k == "sky_sphere":
             tb = "pigment { rgb 1 }"
         out.append(f"#ifdef ({n}) sphere {{ 0, 0.45 {tb} translate <{i % cols}, {-(i // cols)}, 0> }} #end\n")
+    out.append("#end\n")
     out.append(f"#debug \"probe image {cols}x{rows} tiles\\n\"\n")
     sys.stdout.write("".join(out))
     probed = len(order) - len(unprobed)
@@ -312,7 +323,7 @@ def main():
                      + (f"; unprobed: {' '.join(unprobed)}" if unprobed else "")
                      + (f"; macros not called: {' '.join(m for m in macros if m not in called)}"
                         if len(called) < len(macros) else "") + "\n")
-    print(f"{cols} {rows}", file=open(os.environ.get("PROBE_SIZE_FILE", os.devnull), "w"))
+    print(f"{cols} {rows} {len(skies)}", file=open(os.environ.get("PROBE_SIZE_FILE", os.devnull), "w"))
     ours = os.environ.get("PROBE_OURS_DIR")
     if ours:
         # every name POV-Ray's file declares must be declared by ours too
