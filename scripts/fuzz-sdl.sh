@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer target over the scene-language front end (clang, ASan, UBSan) and runs it.
 # Usage: scripts/fuzz-sdl.sh [seconds=60] [extra libFuzzer flags...]
+# Environment: STRALE_FUZZ_GIT=1 fuzzes the last commit (a snapshot of src/) in build-fuzz-git.
 # Runs in libFuzzer's fork mode so one finding does not end the run. Exit code 1 when it finds
 # a crash, a sanitizer report, a non-ParseError exception or a hang; inputs are kept in
 # build-fuzz/artifacts/. A hang whose input has a #while/#for loop or a macro is reported but not
@@ -11,10 +12,18 @@ shift || true
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${STRALE_FUZZ_BUILD:-$root/build-fuzz}
 cxx=${CXX_FUZZ:-$(command -v clang++-14 || command -v clang++)}
+tree=$root
+if [[ ${STRALE_FUZZ_GIT:-0} == 1 ]]; then
+  # Fuzz the last commit's sources, not a working tree someone is editing.
+  build=${STRALE_FUZZ_BUILD:-$root/build-fuzz-git}
+  tree=$build/tree
+  rm -rf "$tree" && mkdir -p "$tree"
+  git -C "$root" archive HEAD src share | tar -x -C "$tree"
+fi
 
 if [[ ! -f $build/build.ninja ]]; then
   cmake -S "$root/tests/fuzz" -B "$build" -G Ninja -DCMAKE_CXX_COMPILER="$cxx" \
-    -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTRALE_ROOT="$tree" >/dev/null
 fi
 cmake --build "$build" --target sdl_fuzz -j"${STRALE_FUZZ_JOBS:-2}"
 

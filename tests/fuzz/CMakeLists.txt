@@ -17,7 +17,10 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
-get_filename_component(STRALE_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+# The tree whose src/ is fuzzed: this checkout, or a snapshot (scripts/fuzz-sdl.sh with
+# STRALE_FUZZ_GIT=1 fuzzes the last commit while the working tree is being edited).
+get_filename_component(STRALE_DEFAULT_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+set(STRALE_ROOT ${STRALE_DEFAULT_ROOT} CACHE PATH "Strale source tree to fuzz")
 set(STRALE_SHARE_INCLUDE_DIR ${STRALE_ROOT}/share/strale/include)
 
 # Every library below is instrumented for coverage and checked by ASan and UBSan.
