@@ -4,6 +4,7 @@ add_library(strale_sdl STATIC
   camera.cpp
   directives.cpp
   expression.cpp
+  file_io.cpp
   functions.cpp
   keywords.cpp
   lexer.cpp

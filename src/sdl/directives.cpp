@@ -22,6 +22,11 @@ void Interpreter::directive(const Token& hash) {
   Token k = raw_next();
   if (k.kind != Tok::Keyword) {
     if (k.kind == Tok::Ident) fail(k, "unknown directive '#" + ident_name(k) + "'");
+    if (k.kind == Tok::Symbol) {  // POV-Ray skips a stray '#' before punctuation
+      warn(hash, "a '#' without a directive name is ignored");
+      unget();
+      return;
+    }
     fail(k, "expected a directive name after '#', found " + describe(k));
   }
   switch (k.kw()) {
@@ -122,9 +127,17 @@ void Interpreter::directive(const Token& hash) {
       do_break(k);
       return;
     case Kw::k_fopen:
+      do_fopen(k);
+      break;
     case Kw::k_fclose:
+      do_fclose(k);
+      break;
     case Kw::k_read:
+      do_read(k);
+      break;
     case Kw::k_write:
+      do_write(k);
+      break;
     case Kw::k_render:
     case Kw::k_statistics:
       not_supported(k, "the directive #" + std::string(keyword_name(k.kw())));

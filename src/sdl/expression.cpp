@@ -50,6 +50,8 @@ const char* value_type_name(ValueType t) {
       return "array";
     case ValueType::Opaque:
       return "not yet supported";
+    case ValueType::File:
+      return "file handle";
   }
   return "?";
 }
@@ -288,6 +290,7 @@ struct Evaluator {
       c[n++] = e.v[0];
       Token t = in.next();
       if (t.is(Sym::Greater)) break;
+      if (t.is(Sym::Comma) && in.accept(Sym::Greater)) break;  // POV-Ray allows <a, b, c,>
       if (!t.is(Sym::Comma)) {  // POV-Ray lets the commas go when the components are clear
         in.unget();
         if (!in.starts_float(t) && t.kind != Tok::Ident)

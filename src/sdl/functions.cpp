@@ -685,7 +685,42 @@ bool builtin_value(Interpreter& in, const Token& t, Value& out) {
       return true;
     }
     case Kw::k_trace:
-    case Kw::k_inside:
+    case Kw::k_inside: {
+      const bool is_trace = t.is(Kw::k_trace);
+      const char* fn_name = is_trace ? "trace" : "inside";
+      if (!in.options_.geometry)
+        in.fail(t, std::string("'") + fn_name +
+                       "' needs ray tests against objects, which this program does not provide");
+      a.open();
+      Token n = in.next();
+      Value* v = n.kind == Tok::Ident ? in.lookup(n.index) : nullptr;
+      if (v) v = in.index_array(v, n, false);
+      if (!v || v->type != ValueType::Object)
+        in.fail(n, "expected an object identifier, found " + in.describe(n));
+      scene::ObjectPtr obj = v->get<scene::Object>();
+      a.first = false;
+      scene::Vec3 p = a.vec();
+      if (!is_trace) {
+        a.close();
+        out = Value::number(in.options_.geometry->inside(obj, p) ? 1.0 : 0.0);
+        return true;
+      }
+      scene::Vec3 dir = a.vec();
+      scene::Vec3 hit{0, 0, 0}, normal{0, 0, 0};
+      if (!in.options_.geometry->trace(obj, p, dir, hit, normal)) hit = normal = {0, 0, 0};
+      if (in.accept(Sym::Comma)) {  // the optional 4th argument receives the normal
+        Token name = in.next();
+        if (name.kind != Tok::Ident)
+          in.fail(name, "expected an identifier to receive the normal, found " + in.describe(name));
+        if (Value* target = in.lookup(name.index))
+          *in.index_array(target, name, true) = vec_value(normal);
+        else
+          in.declare(name.index, vec_value(normal), false);
+      }
+      a.close();
+      out = vec_value(hit);
+      return true;
+    }
     case Kw::k_vturbulence:
     case Kw::k_sum:
     case Kw::k_prod:

@@ -146,6 +146,12 @@ class Interpreter {
   std::string find_include(const std::string& name, int from_file) const;
   std::string chain_text() const;
   void jump(Position p) { pos_ = p; }
+  // file_io.cpp
+  void do_fopen(const Token& kw);
+  void do_fclose(const Token& kw);
+  void do_read(const Token& kw);
+  void do_write(const Token& kw);
+  std::string allowed_file(const Token& at, const std::string& name, bool write) const;
   // directives.cpp
   void do_declare(const Token& kw, bool local);
   void do_if(const Token& kw, double cond);
@@ -179,6 +185,14 @@ class Interpreter {
   std::unordered_set<const scene::Object*> unsplit_;
   std::vector<scene::ObjectPtr> keep_alive_;
   std::unordered_map<const scene::Object*, int> text_glyphs_;  // text objects: characters
+  struct OpenFile {
+    std::string path;
+    bool writing = false;
+    std::string data;  // read: the whole file; write: text not yet flushed
+    size_t pos = 0;
+    bool open = false;
+  };
+  std::vector<OpenFile> open_files_;      // indexed by a File value's v[0]
   std::vector<uint32_t> random_streams_;  // seed() streams, indexed by the float seed() returns
   std::shared_ptr<const scene::Texture>
       default_texture_;  // set by #default; null: POV-Ray's  // bounded/clipped: counted whole in

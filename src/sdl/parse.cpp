@@ -28,6 +28,9 @@ void Interpreter::parse_top_level(const Token& t) {
       case Kw::k_global_settings:
         parse_global_settings(t);
         return;
+      case Kw::k_default:  // POV-Ray still accepts the pre-3.0 form without '#'
+        parse_default(t);
+        return;
       case Kw::k_background: {
         expect_lbrace("background");
         scene_.background = parse_color();

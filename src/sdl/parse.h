@@ -2,6 +2,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -9,6 +10,18 @@
 #include "scene/description.h"
 
 namespace strale::sdl {
+
+// Ray and point tests against an object at parse time (trace() and inside()). The scene language
+// knows nothing of rendering: the application supplies an implementation (src/render has one).
+struct GeometryQueries {
+  virtual ~GeometryQueries() = default;
+  // The nearest intersection of origin + t * direction (t > 0) with the object, its outward
+  // unit normal; false when the ray misses.
+  virtual bool trace(const scene::ObjectPtr& object, const scene::Vec3& origin,
+                     const scene::Vec3& direction, scene::Vec3& point, scene::Vec3& normal) = 0;
+  // Whether the point is inside the solid object (honouring inverse).
+  virtual bool inside(const scene::ObjectPtr& object, const scene::Vec3& point) = 0;
+};
 
 struct ParseOptions {
   std::vector<std::string> library_paths;  // +L paths in order, then Strale's own include dir last
@@ -19,6 +32,12 @@ struct ParseOptions {
   double clock = 0.0;
   int image_width = 640, image_height = 480;  // for the image_width/image_height keywords
   double version = 3.7;                       // +MV / Version= default
+  std::shared_ptr<GeometryQueries> geometry;  // for trace() and inside(); null: they are errors
+  // #fopen: files are read only below the scene's folder, write_dir and the library paths,
+  // and written only in write_dir (the output image's folder; empty: no writing) unless
+  // unrestricted_files is set.
+  std::string write_dir;
+  bool unrestricted_files = false;
 };
 
 // Thrown for every error in the scene. what() is the full text a person reads:

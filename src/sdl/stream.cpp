@@ -352,22 +352,17 @@ void Interpreter::invoke_macro(const Token& name, const std::shared_ptr<const Ma
       args[m->params[i]] = parse_rvalue();
     }
     if (i + 1 < n) {
-      Token c = next();
-      if (!c.is(Sym::Comma)) {
-        if (c.is(Sym::RParen) && m->optional[i + 1]) {
-          unget();
-          continue;
-        }
-        fail(c, "macro '" + ident_name(name) + "' expects " + std::to_string(n) +
-                    " arguments, found " + describe(c));
-      }
+      // POV-Ray's commas between arguments are optional; a missing argument is caught above.
+      if (Token c = next(); !c.is(Sym::Comma)) unget();
     }
   }
   // Finished with the caller's tokens: take ')' literally so no look-ahead runs body-side code.
   if (!accept_raw(Sym::RParen)) {
+    // The last argument may have been a macro call whose #end is still ahead of the ')'.
     Token c = next();
-    fail(c, "expected ')' to end the arguments of macro '" + ident_name(name) + "', found " +
-                describe(c));
+    if (!c.is(Sym::RParen))
+      fail(c, "expected ')' to end the arguments of macro '" + ident_name(name) + "', found " +
+                  describe(c));
   }
   Frame fr{FrameKind::Macro, pos_, name, name.index};
   fr.scope = true;

@@ -163,6 +163,10 @@ scene::PigmentPtr Interpreter::parse_pigment(const Token& kw) {
       }
       continue;
     }
+    if (t.is(Kw::k_uv_mapping)) {  // the pigment itself stays; only its mapping is unrendered
+      note_unsupported(t, "pigment 'uv_mapping'");
+      continue;
+    }
     if (t.is(Kw::k_quick_color) || t.is(Kw::k_quick_colour)) {
       parse_color();  // only used by low quality settings, which Strale does not have
       continue;
@@ -267,7 +271,11 @@ std::shared_ptr<const scene::Finish> Interpreter::parse_finish(const Token& kw) 
         }
         Token open = last_;
         scene::Color c1 = rgb(parse_color());
-        if (accept(Sym::Comma)) {
+        Token after = peek();  // the comma between minimum and maximum is optional
+        bool second = accept(Sym::Comma) || !(after.is(Sym::RBrace) || after.is(Kw::k_fresnel) ||
+                                              after.is(Kw::k_falloff) || after.is(Kw::k_exponent) ||
+                                              after.is(Kw::k_metallic) || after.kind == Tok::End);
+        if (second) {
           f->reflection_min = c1;
           f->reflection_max = rgb(parse_color());
         } else {

@@ -30,7 +30,8 @@ enum class ValueType : uint8_t {
   ColorMap,
   Material,
   Array,
-  Opaque  // a declared feature not handled yet (sky_sphere, normal, ...); ref holds its kind
+  Opaque,  // a declared feature not handled yet (sky_sphere, normal, ...); ref holds its kind
+  File     // a #fopen handle; v[0] indexes Interpreter::open_files_
 };
 
 const char* value_type_name(ValueType t);

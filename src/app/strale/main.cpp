@@ -13,6 +13,7 @@
 #include "app/strale/progress.h"
 #include "app/strale/statistics.h"
 #include "image/image_io.h"
+#include "render/geometry_queries.h"
 #include "render/render.h"
 #include "sdl/parse.h"
 
@@ -94,6 +95,8 @@ int run(int argc, char** argv) {
   popt.image_width = opt.width;
   popt.image_height = opt.height;
   popt.version = opt.version;
+  popt.geometry = render::make_geometry_queries();  // trace() and inside()
+  popt.write_dir = fs::absolute(app::output_path(opt)).parent_path().string();  // #fopen write
 
   auto t_parse = std::chrono::steady_clock::now();
   scene::Scene scene;

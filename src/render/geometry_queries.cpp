@@ -1,0 +1,68 @@
+#include "render/geometry_queries.h"
+
+#include <limits>
+#include <unordered_map>
+
+#include "render/build.h"
+
+namespace strale::render {
+
+namespace {
+
+class BuiltQueries : public sdl::GeometryQueries {
+ public:
+  bool trace(const scene::ObjectPtr& object, const scene::Vec3& origin,
+             const scene::Vec3& direction, scene::Vec3& point, scene::Vec3& normal) override {
+    if (direction.x == 0 && direction.y == 0 && direction.z == 0) return false;
+    const RenderScene& rs = built(object);
+    math::Ray ray{origin, direction};
+    shapes::Hit best;
+    double tmax = std::numeric_limits<double>::infinity();
+    bool found = false;
+    for (const auto& root : rs.roots) {
+      shapes::Hit h;
+      if (root->intersect(ray, shapes::kMinT, tmax, h)) {
+        best = h;
+        tmax = h.t;
+        found = true;
+      }
+    }
+    if (!found) return false;
+    point = ray.at(best.t);
+    normal = best.normal;
+    return true;
+  }
+
+  bool inside(const scene::ObjectPtr& object, const scene::Vec3& p) override {
+    for (const auto& root : built(object).roots)
+      if (root->inside(p)) return true;
+    return false;
+  }
+
+ private:
+  struct Entry {
+    scene::ObjectPtr keep;  // holds the address used as the key
+    std::unique_ptr<RenderScene> scene;
+  };
+
+  const RenderScene& built(const scene::ObjectPtr& object) {
+    auto it = cache_.find(object.get());
+    if (it != cache_.end()) return *it->second.scene;
+    scene::Scene one;
+    one.objects.push_back(object);
+    auto rs = build_scene(one, {});  // unsupported features are reported by the real render
+    const RenderScene& ref = *rs;
+    cache_[object.get()] = Entry{object, std::move(rs)};
+    return ref;
+  }
+
+  std::unordered_map<const scene::Object*, Entry> cache_;
+};
+
+}  // namespace
+
+std::shared_ptr<sdl::GeometryQueries> make_geometry_queries() {
+  return std::make_shared<BuiltQueries>();
+}
+
+}  // namespace strale::render

@@ -1,0 +1,14 @@
+// trace() and inside() for the scene language: each object asked about is built once into the
+// tracer's shapes and kept for later questions about the same object.
+#pragma once
+
+#include <memory>
+
+#include "sdl/parse.h"
+
+namespace strale::render {
+
+// A fresh implementation; give it to sdl::ParseOptions::geometry.
+std::shared_ptr<sdl::GeometryQueries> make_geometry_queries();
+
+}  // namespace strale::render

@@ -1,0 +1,222 @@
+// #fopen, #read, #write and #fclose, confined to the folders ParseOptions allows (issue 3's
+// safety rule: scene files come from strangers).
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "sdl/interpreter.h"
+#include "sdl/keywords.h"
+
+namespace strale::sdl {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Whether p lies in dir or below it (both made absolute and normalised, symlinks resolved).
+bool is_below(const fs::path& p, const std::string& dir) {
+  if (dir.empty()) return false;
+  std::error_code ec;
+  fs::path d = fs::weakly_canonical(fs::absolute(dir), ec);
+  if (ec) return false;
+  auto [di, pi] = std::mismatch(d.begin(), d.end(), p.begin(), p.end());
+  return di == d.end() || (std::next(di) == d.end() && di->empty());
+}
+
+Interpreter::OpenFile& handle_of(Interpreter& in, const Token& name) {
+  Value* v = name.kind == Tok::Ident ? in.lookup(name.index) : nullptr;
+  if (!v || v->type != ValueType::File)
+    in.fail(name, "expected a file identifier opened by #fopen, found " + in.describe(name));
+  auto& f = in.open_files_[static_cast<size_t>(v->v[0])];
+  if (!f.open) in.fail(name, "the file '" + f.path + "' is closed");
+  return f;
+}
+
+void flush(Interpreter::OpenFile& f) {
+  if (!f.writing || f.data.empty()) return;
+  std::ofstream out(f.path, std::ios::binary | std::ios::app);
+  out << f.data;
+  f.data.clear();
+}
+
+void skip_separators(const std::string& s, size_t& i) {
+  while (i < s.size() && (std::isspace(static_cast<unsigned char>(s[i])) || s[i] == ',')) ++i;
+}
+
+}  // namespace
+
+std::string Interpreter::allowed_file(const Token& at, const std::string& name, bool write) const {
+  std::vector<std::string> dirs;
+  if (write) {
+    dirs.push_back(options_.write_dir);
+  } else {
+    dirs.push_back(scene_dir_);
+    dirs.push_back(options_.write_dir);
+    for (const auto& d : options_.library_paths) dirs.push_back(d);
+  }
+  fs::path given(name);
+  for (const auto& d : dirs) {
+    if (d.empty() && !given.is_absolute()) continue;
+    std::error_code ec;
+    fs::path p =
+        fs::weakly_canonical(fs::absolute(given.is_absolute() ? given : fs::path(d) / given), ec);
+    if (ec) continue;
+    if (!write && !fs::exists(p)) continue;
+    bool ok = options_.unrestricted_files;
+    if (!ok)
+      for (const auto& allowed : dirs) ok = ok || is_below(p, allowed);
+    if (!ok)
+      fail(at, "#fopen may not " + std::string(write ? "write" : "read") + " '" + p.string() +
+                   "': files are " +
+                   (write ? "written only in the output image's folder"
+                          : "read only below the scene's folder, the output folder and the "
+                            "library paths") +
+                   (write && options_.write_dir.empty() ? " (none is set)" : ""));
+    return p.string();
+  }
+  if (write)
+    fail(at, "#fopen may not write '" + name +
+                 "': files are written only in the output image's folder (none is set)");
+  fail(at, "cannot find the file \"" + name + "\" to read");
+}
+
+void Interpreter::do_fopen(const Token& kw) {
+  Token name = raw_next();
+  if (name.kind != Tok::Ident)
+    fail(name, "expected a file identifier after #fopen, found " + describe(name));
+  std::string file = parse_string();
+  Token mode = next();
+  if (!mode.is(Kw::k_read) && !mode.is(Kw::k_write) && !mode.is(Kw::k_append))
+    fail(mode, "expected read, write or append after the file name, found " + describe(mode));
+  OpenFile f;
+  f.writing = !mode.is(Kw::k_read);
+  f.path = allowed_file(kw, file, f.writing);
+  if (f.writing) {
+    std::ofstream out(f.path,
+                      std::ios::binary | (mode.is(Kw::k_append) ? std::ios::app : std::ios::trunc));
+    if (!out) fail(kw, "cannot open '" + f.path + "' for writing");
+  } else {
+    std::ifstream in(f.path, std::ios::binary);
+    if (!in) fail(kw, "cannot open '" + f.path + "' for reading");
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    f.data = ss.str();
+  }
+  f.open = true;
+  open_files_.push_back(std::move(f));
+  Value v;
+  v.type = ValueType::File;
+  v.dim = 1;
+  v.v[0] = double(open_files_.size() - 1);
+  declare(name.index, v, false);
+}
+
+void Interpreter::do_fclose(const Token& kw) {
+  (void)kw;
+  Token name = raw_next();
+  Value* v = name.kind == Tok::Ident ? lookup(name.index) : nullptr;
+  if (!v) return;  // POV-Ray ignores closing a file that reached its end (and was undefined)
+  auto& f = handle_of(*this, name);
+  flush(f);
+  f.open = false;
+  f.data.clear();
+  undef(name.index);
+}
+
+void Interpreter::do_write(const Token& kw) {
+  expect(Sym::LParen, "after #write");
+  Token name = next();
+  auto& f = handle_of(*this, name);
+  if (!f.writing) fail(name, "the file '" + f.path + "' was opened for reading");
+  while (!accept(Sym::RParen)) {
+    skip_optional_comma();
+    Token at = peek();
+    if (at.kind == Tok::End) fail(kw, "expected ')' to end #write");
+    Value v = parse_expression();
+    if (v.type == ValueType::String) {
+      f.data += v.str();
+    } else if (v.is_numeric()) {
+      char buf[64];
+      if (v.dim == 1) {
+        std::snprintf(buf, sizeof buf, "%g", v.v[0]);
+        f.data += buf;
+      } else {
+        f.data += '<';
+        for (int i = 0; i < v.dim; ++i) {
+          std::snprintf(buf, sizeof buf, i ? ",%g" : "%g", v.v[i]);
+          f.data += buf;
+        }
+        f.data += '>';
+      }
+    } else {
+      fail(at, std::string("#write takes strings, floats and vectors, not a ") +
+                   value_type_name(v.type));
+    }
+    if (f.data.size() > (1u << 16)) flush(f);
+  }
+}
+
+void Interpreter::do_read(const Token& kw) {
+  expect(Sym::LParen, "after #read");
+  Token name = next();
+  auto& f = handle_of(*this, name);
+  if (f.writing) fail(name, "the file '" + f.path + "' was opened for writing");
+  const std::string& s = f.data;
+  while (!accept(Sym::RParen)) {
+    skip_optional_comma();
+    Token var = next();
+    if (var.kind == Tok::End) fail(kw, "expected ')' to end #read");
+    if (var.kind != Tok::Ident)
+      fail(var, "expected an identifier to read into, found " + describe(var));
+    skip_separators(s, f.pos);
+    if (f.pos >= s.size()) {  // end of data: POV-Ray closes the file and undefines its name
+      f.open = false;
+      undef(name.index);
+      while (!accept(Sym::RParen)) {
+        if (next().kind == Tok::End) fail(kw, "expected ')' to end #read");
+      }
+      return;
+    }
+    Value v;
+    if (s[f.pos] == '"') {
+      size_t end = s.find('"', f.pos + 1);
+      if (end == std::string::npos) fail(var, "unterminated string in '" + f.path + "'");
+      v = Value::string(s.substr(f.pos + 1, end - f.pos - 1));
+      f.pos = end + 1;
+    } else if (s[f.pos] == '<') {
+      double c[5] = {0, 0, 0, 0, 0};
+      int n = 0;
+      ++f.pos;
+      for (;;) {
+        skip_separators(s, f.pos);
+        if (f.pos < s.size() && s[f.pos] == '>') {
+          ++f.pos;
+          break;
+        }
+        char* end = nullptr;
+        double d = std::strtod(s.c_str() + f.pos, &end);
+        if (end == s.c_str() + f.pos || n == 5)
+          fail(var, "bad vector in '" + f.path + "' at byte " + std::to_string(f.pos));
+        c[n++] = d;
+        f.pos = static_cast<size_t>(end - s.c_str());
+      }
+      if (n < 2) fail(var, "a vector in '" + f.path + "' needs at least 2 components");
+      v = Value::vector({c[0], c[1], c[2]});
+      v.dim = n;
+      for (int i = 0; i < n; ++i) v.v[i] = c[i];
+    } else {
+      char* end = nullptr;
+      double d = std::strtod(s.c_str() + f.pos, &end);
+      if (end == s.c_str() + f.pos)
+        fail(var, "expected a float, vector or string in '" + f.path + "' at byte " +
+                      std::to_string(f.pos));
+      f.pos = static_cast<size_t>(end - s.c_str());
+      v = Value::number(d);
+    }
+    declare(var.index, v, false);
+  }
+}
+
+}  // namespace strale::sdl
