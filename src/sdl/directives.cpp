@@ -58,9 +58,12 @@ void Interpreter::directive(const Token& hash) {
       expect(Sym::LParen, ("after #" + std::string(keyword_name(k.kw()))).c_str());
       Token n = raw_next();
       bool defined;
-      if (n.kind == Tok::Ident)
-        defined = lookup(n.index) != nullptr;
-      else if (n.kind == Tok::Keyword)
+      if (n.kind == Tok::Ident) {
+        Value* v = lookup(n.index);
+        if (v && v->type == ValueType::Array && peek_raw().is(Sym::LBracket))
+          v = index_array(v, n, true);  // an element is defined once it has been set
+        defined = v && v->type != ValueType::None;
+      } else if (n.kind == Tok::Keyword)
         defined = false;
       else
         fail(n, "expected an identifier, found " + describe(n));

@@ -469,7 +469,10 @@ bool builtin_value(Interpreter& in, const Token& t, Value& out) {
     case Kw::k_defined: {
       a.open();
       Token n = in.next();
-      bool d = n.kind == Tok::Ident ? in.lookup(n.index) != nullptr : false;
+      Value* v = n.kind == Tok::Ident ? in.lookup(n.index) : nullptr;
+      if (v && v->type == ValueType::Array && in.peek_raw().is(Sym::LBracket))
+        v = in.index_array(v, n, true);  // an element is defined once it has been set
+      bool d = v && v->type != ValueType::None;
       a.close();
       out = Value::number(d ? 1 : 0);
       return true;

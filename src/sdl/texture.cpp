@@ -236,6 +236,10 @@ std::shared_ptr<const scene::Finish> Interpreter::parse_finish(const Token& kw) 
         break;
       case Kw::k_diffuse:
         f->diffuse = parse_float();
+        if (accept(Sym::Comma)) {  // 3.7's backside diffuse: parsed, not rendered yet
+          parse_float();
+          note_unsupported(t, "finish 'diffuse' backside amount");
+        }
         break;
       case Kw::k_brilliance:
         f->brilliance = parse_float();

@@ -33,9 +33,10 @@ TEST(SyntaxForms, ReflectionMinMaxWithoutComma) {
 TEST(SyntaxForms, MacroArgumentsWithoutCommas) {
   // shapes.pov: Align_Object(Center_Object(...) -y, <0, 0, 0>) -- an object, then a vector.
   std::string dbg;
-  parse("#macro M(O, B, C) #debug concat(str(B, 0, 0), \":\", C, \"\\n\") #end\n"
-        "M(sphere { 0, 1 } -2, \"c\")",
-        &dbg);
+  parse(
+      "#macro M(O, B, C) #debug concat(str(B, 0, 0), \":\", C, \"\\n\") #end\n"
+      "M(sphere { 0, 1 } -2, \"c\")",
+      &dbg);
   EXPECT_EQ(dbg, "-2:c\n");
   EXPECT_NE(error_of("#macro M(A, B) #end M(1)"), "");  // still two arguments needed
 }
@@ -68,6 +69,21 @@ TEST(SyntaxForms, VectorTrailingComma) {
   std::string dbg;
   parse("#declare V = <1, 2, 3,>; #debug vstr(3, V, \",\", 0, 0)", &dbg);
   EXPECT_EQ(dbg, "1,2,3");
+}
+
+TEST(SyntaxForms, DiffuseWithBacksideAmount) {
+  auto s = parse("sphere { 0, 1 finish { ambient 0 diffuse 0.7, 0.2 } }");
+  EXPECT_DOUBLE_EQ(finish_of(s, 0).diffuse, 0.7);
+}
+
+TEST(SyntaxForms, DefinedArrayElements) {
+  std::string dbg;
+  parse(
+      "#declare A = array[3]; #declare A[1] = 5;\n"
+      "#ifdef (A[0]) #debug \"a\" #end #ifdef (A[1]) #debug \"b\" #end\n"
+      "#ifndef (A[2]) #debug \"c\" #end #debug str(defined(A[1]) + 2 * defined(A[2]), 0, 0)",
+      &dbg);
+  EXPECT_EQ(dbg, "bc1");
 }
 
 // Answers for spheres only, in closed form, so the SDL side can be checked without a renderer.
