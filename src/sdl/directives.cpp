@@ -160,11 +160,14 @@ void Interpreter::do_declare(const Token& kw, bool local) {
     fail(n, "cannot declare '" + std::string(keyword_name(n.kw())) + "': it is a reserved word");
   if (n.kind != Tok::Ident) fail(n, "expected an identifier to declare, found " + describe(n));
   Value* element = nullptr;
+  // The value's parse may run directives (#undef of the array, say): the array stays alive.
+  std::shared_ptr<const ArrayValue> array_alive;
   if (peek_raw().is(Sym::LBracket)) {
     Value* arr = lookup(n.index);
     if (!arr || arr->type != ValueType::Array)
       fail(n, "'" + ident_name(n) + "' is not an array, so it cannot be indexed");
     element = index_array(arr, n, true);
+    array_alive = arr->get<ArrayValue>();
   }
   expect(Sym::Equal, ("after '" + ident_name(n) + "'").c_str());
   Value v = parse_rvalue();
@@ -177,8 +180,15 @@ void Interpreter::do_declare(const Token& kw, bool local) {
     accept_raw(Sym::Semicolon);
   }
   if (element) {
-    // The array may have been reallocated while the value was parsed: index it again is not
-    // possible here, so values that could touch the array itself are rare enough to accept.
+    // If the name now holds another array of the same shape (copied on write while the value
+    // was parsed), the element goes there; an array that was undefined meanwhile takes it
+    // harmlessly.
+    size_t flat = static_cast<size_t>(element - array_alive->elements.data());
+    Value* now = lookup(n.index);
+    if (now && now->type == ValueType::Array && now->get<ArrayValue>() != array_alive &&
+        now->get<ArrayValue>()->elements.size() == array_alive->elements.size() &&
+        now->get<ArrayValue>().use_count() == 1)
+      element = &const_cast<ArrayValue*>(now->get<ArrayValue>().get())->elements[flat];
     *element = std::move(v);
     return;
   }

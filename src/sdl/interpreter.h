@@ -2,6 +2,7 @@
 // model, so directives may appear between any two tokens), and the parsers of every scene item.
 #pragma once
 
+#include <deque>
 #include <functional>
 #include <memory>
 #include <string>
@@ -192,7 +193,7 @@ class Interpreter {
     size_t pos = 0;
     bool open = false;
   };
-  std::vector<OpenFile> open_files_;      // indexed by a File value's v[0]
+  std::deque<OpenFile> open_files_;  // indexed by a File value's v[0]; deque: stable references
   std::vector<uint32_t> random_streams_;  // seed() streams, indexed by the float seed() returns
   std::shared_ptr<const scene::Texture>
       default_texture_;  // set by #default; null: POV-Ray's  // bounded/clipped: counted whole in

@@ -86,6 +86,18 @@ TEST(SyntaxForms, DefinedArrayElements) {
   EXPECT_EQ(dbg, "bc1");
 }
 
+TEST(SyntaxForms, ArrayUndefinedWhileItsElementIsParsed) {
+  // html_gen.inc: the look-ahead after the value runs '#undef' of the array being assigned.
+  std::string dbg;
+  parse(
+      "#declare A = array[2]; #declare A[0] = \"s\" #undef A\n"
+      "#ifndef (A) #debug \"gone\" #end\n"
+      "#declare B = array[2]; #declare B[1] = \"t\" #declare C = B;\n"
+      "#debug B[1]",
+      &dbg);
+  EXPECT_EQ(dbg, "gonet");
+}
+
 // Answers for spheres only, in closed form, so the SDL side can be checked without a renderer.
 struct SphereQueries : GeometryQueries {
   int builds = 0;
