@@ -204,6 +204,7 @@ enum class LightKind { Point, Spot, Cylinder, Parallel };
 
 struct Light {
   LightKind kind = LightKind::Point;
+  ObjectPtr looks_like;  // the visible body POV-Ray attaches to the light (counted as an object)
   Vec3 location;
   Color color{1, 1, 1};
   Vec3 point_at{0, 0, 1};

@@ -106,7 +106,23 @@ Value Interpreter::parse_light_mods(const Token& kw, scene::Light l) {
         unget();
         l.color = parse_color();
         break;
-      case Kw::k_looks_like:
+      case Kw::k_looks_like: {
+        expect_lbrace("looks_like");
+        Token o = next();
+        Value* id = o.kind == Tok::Ident ? lookup(o.index) : nullptr;
+        if (id && id->type == ValueType::Object) {
+          l.looks_like = id->get<scene::Object>();
+        } else if (is_object_start(o)) {
+          Value v = parse_object(o);
+          if (v.type != ValueType::Object) fail(o, "looks_like needs an object, not a light");
+          l.looks_like = v.get<scene::Object>();
+        } else {
+          fail(o, "expected an object in looks_like { }, found " + describe(o));
+        }
+        expect_rbrace(t);
+        note_unsupported(t, "light_source looks_like (counted, not rendered yet)");
+        break;
+      }
       case Kw::k_projected_through:
       case Kw::k_photons: {
         expect_lbrace(std::string(keyword_name(t.kw())).c_str());

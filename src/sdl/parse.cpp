@@ -53,6 +53,8 @@ void Interpreter::parse_top_level(const Token& t) {
       if (v.type == ValueType::Light) {
         scene_.lights.push_back(*v.get<scene::Light>());
         ++scene_.stats.light_sources;
+        if (const auto& body = scene_.lights.back().looks_like)
+          count_object(*body, unsplit_, text_glyphs_, scene_.stats);
         return;
       }
       scene::ObjectPtr o = v.get<scene::Object>();

@@ -176,6 +176,8 @@ struct Counter {
     if (const auto* c = std::get_if<scene::Csg>(&o.shape)) {
       if (c->kind == scene::CsgKind::Union && !o.inverse && !unsplit.count(&o)) {
         for (const auto& child : c->children) count(*child, t);
+        for (const auto& l : c->lights)
+          if (l->looks_like) count(*l->looks_like, t);
         return;
       }
     }
