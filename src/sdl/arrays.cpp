@@ -36,9 +36,10 @@ Value Interpreter::parse_array(const Token& kw) {
       fail(t, "expected ']' after the array size, found " + describe(t));
     }
     if (n < 1 || n != std::floor(n)) fail(at, "an array size must be a whole number of at least 1");
-    total *= static_cast<size_t>(n);
-    if (total > kMaxArrayElements)
+    // Compare in double first: a size such as 1e111 does not fit any integer type.
+    if (double(total) * n > double(kMaxArrayElements))
       fail(at, "array too large (more than " + std::to_string(kMaxArrayElements) + " elements)");
+    total *= static_cast<size_t>(n);
     a->dims.push_back(static_cast<int>(n));
     (void)open;
   }

@@ -137,6 +137,9 @@ TEST(Errors, ArrayIndexOutOfRange) {
   expect_error("#declare A = array[3];\n#declare X = A[0];", "2:14", "used before it was set");
   expect_error("#declare A = array[2] {1}", "1:25", "expected a float");
   expect_error("#declare A = array[1e12];", "1:20", "array too large");
+  // Larger than any integer: must be refused before conversion (a fuzzer finding).
+  expect_error("#declare A = array[1e111];", "1:20", "array too large");
+  expect_error("#declare A = array[100000][100000][100000];", "1:28", "array too large");
 }
 
 }  // namespace
