@@ -141,7 +141,7 @@ Bounds shape_bounds(const scene::Object& o) {
 
 // The shape's bounds narrowed by bounded_by (which replaces them) and clipped_by (which cuts
 // them down), all in object space.
-Bounds object_bounds(const scene::Object& o) {
+Bounds object_bounds(const scene::Object& o, bool use_bound = true) {
   Bounds b = shape_bounds(o);
   auto narrow = [&](const std::vector<scene::ObjectPtr>& list, bool replace) {
     bool first = true;
@@ -157,7 +157,7 @@ Bounds object_bounds(const scene::Object& o) {
       first = false;
     }
   };
-  narrow(o.bounded_by, true);
+  if (use_bound) narrow(o.bounded_by, true);
   narrow(o.clipped_by, false);
   return b;
 }
@@ -171,13 +171,16 @@ struct Counter {
   const std::unordered_map<const scene::Object*, int>& glyphs;
   scene::Stats& stats;
 
-  void count(const scene::Object& o, const scene::Transform& outer) {
+  // moved: a split union around o was transformed. POV-Ray then recomputes each child's box
+  // from its shape alone, so a child's bounded_by no longer narrows it (clipped_by still does).
+  void count(const scene::Object& o, const scene::Transform& outer, bool moved = false) {
     scene::Transform t = o.transform.then(outer);
     if (const auto* c = std::get_if<scene::Csg>(&o.shape)) {
       if (c->kind == scene::CsgKind::Union && !o.inverse && !unsplit.count(&o)) {
-        for (const auto& child : c->children) count(*child, t);
+        bool inner_moved = moved || !o.transform.is_identity();
+        for (const auto& child : c->children) count(*child, t, inner_moved);
         for (const auto& l : c->lights)
-          if (l->looks_like) count(*l->looks_like, t);
+          if (l->looks_like) count(*l->looks_like, t, inner_moved);
         return;
       }
     }
@@ -185,7 +188,7 @@ struct Counter {
       stats.finite_objects += g->second;  // a text object is a union of its characters
       return;
     }
-    Bounds b = transformed(object_bounds(o), t);
+    Bounds b = transformed(object_bounds(o, !moved), t);
     bool inf = b.infinite;
     if (!inf && !b.empty()) {
       Vec3 d = b.hi - b.lo;

@@ -22,6 +22,12 @@ const Case kCases[] = {
     {"union { plane{y,0} plane{x,0} }", 0, 2, 0},
     {"light_source { 0 1 }", 0, 0, 1},
     {"light_source { 0 1 looks_like { sphere {0, 1} } }", 1, 0, 1},
+    // A transformed union recomputes its children's boxes without their bounded_by.
+    {"union { sphere{0,1} plane{y,0 bounded_by{sphere{0,1}}} translate x }", 1, 1, 0},
+    {"union { sphere{0,1} plane{y,0 bounded_by{sphere{0,1}}} }", 2, 0, 0},
+    {"union { sphere{0,1} plane{y,0 clipped_by{sphere{0,1}}} translate x }", 2, 0, 0},
+    {"union { sphere{0,1} union { plane{y,0 bounded_by{sphere{0,1}}} sphere{0,1}} scale 2 }", 2, 1,
+     0},
     {"#declare B = box { 0, 1 } union { light_source { 0 1 looks_like { B } } sphere { x, 1 } }", 2,
      0, 1},
     {"union { light_source { 0 1 } light_source { 0 1 } sphere{0,1} }", 1, 0, 2},
