@@ -4,6 +4,7 @@
   scripts/parse-stats.py --refresh   asks Debian's povray for each scene's counts and stores them
                                      in tests/sdl/oracle/parse_stats.tsv (run after a povray update)
   scripts/parse-stats.py [--strale build/src/app/strale/strale] [--limit N] [--filter TEXT]
+                         [--povray-includes]
                                      runs `strale --parse-only` on each scene POV-Ray parsed and
                                      prints mismatches and a summary; exit 1 if any mismatch
 
@@ -99,8 +100,9 @@ def compare(args):
     for rel, expected in rows:
         scene = os.path.join(EXAMPLES, rel)
         try:
+            extra = ["+L" + POV_INCLUDE] if args.povray_includes else []
             p = subprocess.run([args.strale, "--parse-only", "+I" + os.path.basename(scene),
-                                "+W32", "+H24", "+L" + os.path.dirname(scene)],
+                                "+W32", "+H24", "+L" + os.path.dirname(scene)] + extra,
                                cwd=os.path.dirname(scene), capture_output=True, timeout=args.timeout)
             got = counts_from(p.stdout.decode("latin-1"))
             err = p.stderr.decode("latin-1").strip().splitlines()
@@ -125,7 +127,12 @@ def main():
     ap.add_argument("--limit", type=int, default=0)
     ap.add_argument("--filter", default="")
     ap.add_argument("--timeout", type=float, default=60)
+    ap.add_argument("--povray-includes", action="store_true",
+                    help="also pass POV-Ray's include folder (it then comes before Strale's own): "
+                         "measures the language alone, for scenes that need include files "
+                         "Strale does not ship yet")
     args = ap.parse_args()
+    args.strale = os.path.abspath(args.strale)  # the runs change into each scene's folder
     if args.refresh:
         refresh(args)
         return 0
