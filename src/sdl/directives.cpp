@@ -20,6 +20,10 @@ double Interpreter::parse_paren_condition() {
 
 void Interpreter::directive(const Token& hash) {
   Token k = raw_next();
+  // A directive is where its '#' stands, as POV-Ray reports it (and "#  if" is one directive).
+  k.file = hash.file;
+  k.line = hash.line;
+  k.column = hash.column;
   if (k.kind != Tok::Keyword) {
     if (k.kind == Tok::Ident) fail(k, "unknown directive '#" + ident_name(k) + "'");
     if (k.kind == Tok::Symbol) {  // POV-Ray skips a stray '#' before punctuation

@@ -31,7 +31,7 @@ TEST(Errors, UnknownKeywordOrIdentifier) {
   expect_error("\n  spher { 0, 1 }", "2:3", "undeclared identifier 'spher'");
   expect_error("sphere { 0, 1 } rotate x", "1:17", "unexpected keyword 'rotate'");
   expect_error("#declare R = Radius * 2;", "1:14", "undeclared identifier 'Radius'");
-  expect_error("#frobnicate", "1:2", "unknown directive '#frobnicate'");
+  expect_error("#frobnicate", "1:1", "unknown directive '#frobnicate'");
   expect_error("#declare sphere = 1;", "1:10", "reserved word");
 }
 
@@ -70,11 +70,11 @@ TEST(Errors, RandomBytesAndUnterminated) {
 }
 
 TEST(Errors, ConditionalsWithoutEnd) {
-  expect_error("#if (1)\nsphere { 0, 1 }\n", "1:2", "no matching #end");
-  expect_error("#while (0)\n", "1:2", "no matching #end");
-  expect_error("#end", "1:2", "#end without");
-  expect_error("#else", "1:2", "without a matching #if");
-  expect_error("#error \"stop here\"", "1:2", "stop here");
+  expect_error("#if (1)\nsphere { 0, 1 }\n", "1:1", "no matching #end");
+  expect_error("#while (0)\n", "1:1", "no matching #end");
+  expect_error("#end", "1:1", "#end without");
+  expect_error("#else", "1:1", "without a matching #if");
+  expect_error("#error \"stop here\"", "1:1", "stop here");
 }
 
 TEST(Errors, DeepNestingIsBoundedNotACrash) {

@@ -68,7 +68,7 @@ TEST_F(FileIo, EndOfFileUndefinesTheHandle) {
 
 TEST_F(FileIo, WritingOutsideTheOutputFolderIsRefused) {
   std::string e = error("#fopen F \"../escape.txt\" write");
-  EXPECT_NE(e.find("io.pov:1:2"), std::string::npos) << e;
+  EXPECT_NE(e.find("io.pov:1:1"), std::string::npos) << e;
   EXPECT_NE(e.find("escape.txt"), std::string::npos) << e;
   EXPECT_NE(e.find("output image's folder"), std::string::npos) << e;
   EXPECT_FALSE(fs::exists(dir / "escape.txt"));
