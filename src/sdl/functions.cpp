@@ -283,8 +283,8 @@ bool builtin_value(Interpreter& in, const Token& t, Value& out) {
     case Kw::k_clock:
       out = Value::number(o.clock);
       return true;
-    case Kw::k_clock_delta:
-      out = Value::number(1);
+    case Kw::k_clock_delta:  // a still image has no frames to step between: 0, as POV-Ray
+      out = Value::number(0);
       return true;
     case Kw::k_clock_on:
       out = Value::number(0);
@@ -292,8 +292,8 @@ bool builtin_value(Interpreter& in, const Token& t, Value& out) {
     case Kw::k_initial_clock:
       out = Value::number(0);
       return true;
-    case Kw::k_final_clock:
-      out = Value::number(1);
+    case Kw::k_final_clock:  // a still image ends where it starts
+      out = Value::number(0);
       return true;
     case Kw::k_initial_frame:
       out = Value::number(1);
