@@ -5,4 +5,3 @@ cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/build.sh
 build/src/app/strale/strale +Iexamples/Ex3.pov +W512 +H512 "$@"
-echo "Wrote examples/Ex3.png"
