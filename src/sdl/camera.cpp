@@ -56,7 +56,7 @@ std::shared_ptr<const CameraState> Interpreter::parse_camera(const Token& kw) {
   for (;;) {
     Token t = next();
     if (t.is(Sym::RBrace)) break;
-    if (t.kind == Tok::End) fail(kw, "unclosed '{' (end of file reached before its '}')");
+    if (t.kind == Tok::End) fail_unclosed(kw);
     if (try_transform(t, transforms)) continue;
     if (t.kind != Tok::Keyword) fail(t, "expected a camera item, found " + describe(t));
     switch (t.kw()) {

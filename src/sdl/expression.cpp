@@ -611,7 +611,7 @@ Value Interpreter::parse_color_map(const Token& kw) {
   for (;;) {
     Token t = next();
     if (t.is(Sym::RBrace)) break;
-    if (t.kind == Tok::End) fail(kw, "unclosed '{' (end of file reached before its '}')");
+    if (t.kind == Tok::End) fail_unclosed(kw);
     if (!t.is(Sym::LBracket))
       fail(t, "expected '[' to start a colour map entry, found " + describe(t));
     double at = parse_float();

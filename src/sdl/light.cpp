@@ -26,7 +26,7 @@ Value Interpreter::parse_light_mods(const Token& kw, scene::Light l) {
   for (;;) {
     Token t = next();
     if (t.is(Sym::RBrace)) break;
-    if (t.kind == Tok::End) fail(kw, "unclosed '{' (end of file reached before its '}')");
+    if (t.kind == Tok::End) fail_unclosed(kw);
     scene::Transform tr;
     if (try_transform(t, tr)) {
       l.location = tr.point(l.location);

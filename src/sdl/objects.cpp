@@ -79,7 +79,7 @@ void Interpreter::parse_object_mods(scene::Object& o, const Token& kw) {
   for (;;) {
     Token t = next();
     if (t.is(Sym::RBrace)) return;
-    if (t.kind == Tok::End) fail(kw, "unclosed '{' (end of file reached before its '}')");
+    if (t.kind == Tok::End) fail_unclosed(kw);
     scene::Transform tr;
     if (try_transform(t, tr)) {
       o.transform = o.transform.then(tr);
@@ -206,7 +206,7 @@ void Interpreter::parse_clip_or_bound(scene::Object& o, const Token& kw, bool cl
   scene::Transform to_object = o.transform.inverse();
   for (;; t = next()) {
     if (t.is(Sym::RBrace)) return;
-    if (t.kind == Tok::End) fail(kw, "unclosed '{' (end of file reached before its '}')");
+    if (t.kind == Tok::End) fail_unclosed(kw);
     if (!is_object_start(t) || t.is(Kw::k_light_source))
       fail(t, "expected an object in " + std::string(clip ? "clipped_by" : "bounded_by") +
                   " { }, found " + describe(t));

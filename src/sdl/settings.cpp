@@ -13,7 +13,7 @@ void parse_radiosity(Interpreter& in, const Token& kw, scene::GlobalSettings& g)
   for (;;) {
     Token t = in.next();
     if (t.is(Sym::RBrace)) return;
-    if (t.kind == Tok::End) in.fail(kw, "unclosed '{' (end of file reached before its '}')");
+    if (t.kind == Tok::End) in.fail_unclosed(kw);
     if (t.kind != Tok::Keyword) in.fail(t, "expected a radiosity item, found " + in.describe(t));
     switch (t.kw()) {
       case Kw::k_adc_bailout:
@@ -90,7 +90,7 @@ void Interpreter::parse_global_settings(const Token& kw) {
   for (;;) {
     Token t = next();
     if (t.is(Sym::RBrace)) return;
-    if (t.kind == Tok::End) fail(kw, "unclosed '{' (end of file reached before its '}')");
+    if (t.kind == Tok::End) fail_unclosed(kw);
     if (t.kind != Tok::Keyword) fail(t, "expected a global setting, found " + describe(t));
     switch (t.kw()) {
       case Kw::k_assumed_gamma:

@@ -96,7 +96,7 @@ void Interpreter::expect_lbrace(const char* what) {
 void Interpreter::expect_rbrace(const Token& open) {
   Token t = next();
   if (t.is(Sym::RBrace)) return;
-  if (t.kind == Tok::End) fail(open, "unclosed '{' (end of file reached before its '}')");
+  if (t.kind == Tok::End) fail_unclosed(open);
   fail(t, "expected '}' to close the block opened at line " + std::to_string(open.line) +
               ", found " + describe(t));
 }

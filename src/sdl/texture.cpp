@@ -129,7 +129,7 @@ void Interpreter::skip_block(const Token& open, const std::string& what) {
     Token t = next();
     if (t.is(Sym::LBrace)) ++depth;
     if (t.is(Sym::RBrace) && --depth == 0) return;
-    if (t.kind == Tok::End) fail(open, "unclosed '{' (end of file reached before its '}')");
+    if (t.kind == Tok::End) fail_unclosed(open);
   }
 }
 
@@ -142,7 +142,7 @@ scene::PigmentPtr Interpreter::parse_pigment(const Token& kw) {
   for (;;) {
     Token t = next();
     if (t.is(Sym::RBrace)) break;
-    if (t.kind == Tok::End) fail(kw, "unclosed '{' (end of file reached before its '}')");
+    if (t.kind == Tok::End) fail_unclosed(kw);
     if (try_transform(t, p->transform)) continue;
     if (t.is(Kw::k_checker)) {
       p->pattern = scene::PatternKind::Checker;
@@ -225,7 +225,7 @@ std::shared_ptr<const scene::Finish> Interpreter::parse_finish(const Token& kw) 
   for (;;) {
     Token t = next();
     if (t.is(Sym::RBrace)) break;
-    if (t.kind == Tok::End) fail(kw, "unclosed '{' (end of file reached before its '}')");
+    if (t.kind == Tok::End) fail_unclosed(kw);
     if (t.kind != Tok::Keyword) fail(t, "expected a finish item, found " + describe(t));
     switch (t.kw()) {
       case Kw::k_ambient:
@@ -297,7 +297,7 @@ std::shared_ptr<const scene::Finish> Interpreter::parse_finish(const Token& kw) 
           else if (r.is(Kw::k_metallic))
             f->reflection_metallic = parse_float_optional(1.0);
           else if (r.kind == Tok::End)
-            fail(open, "unclosed '{' (end of file reached before its '}')");
+            fail_unclosed(open);
           else
             fail(r, "expected fresnel, falloff, exponent or metallic in reflection { }, found " +
                         describe(r));
@@ -335,7 +335,7 @@ scene::TexturePtr Interpreter::parse_texture(const Token& kw) {
   for (;;) {
     Token t = next();
     if (t.is(Sym::RBrace)) break;
-    if (t.kind == Tok::End) fail(kw, "unclosed '{' (end of file reached before its '}')");
+    if (t.kind == Tok::End) fail_unclosed(kw);
     scene::Transform tr;
     if (try_transform(t, tr)) {
       // A transform inside texture { } moves the patterns given so far.
@@ -388,7 +388,7 @@ std::shared_ptr<const scene::Interior> Interpreter::parse_interior(const Token& 
   for (;;) {
     Token t = next();
     if (t.is(Sym::RBrace)) break;
-    if (t.kind == Tok::End) fail(kw, "unclosed '{' (end of file reached before its '}')");
+    if (t.kind == Tok::End) fail_unclosed(kw);
     if (t.kind != Tok::Keyword) fail(t, "expected an interior item, found " + describe(t));
     switch (t.kw()) {
       case Kw::k_ior:
@@ -433,7 +433,7 @@ std::shared_ptr<const MaterialValue> Interpreter::parse_material(const Token& kw
   for (;;) {
     Token t = next();
     if (t.is(Sym::RBrace)) break;
-    if (t.kind == Tok::End) fail(kw, "unclosed '{' (end of file reached before its '}')");
+    if (t.kind == Tok::End) fail_unclosed(kw);
     scene::Transform tr;
     if (try_transform(t, tr)) {
       if (m->texture && m->texture->pigment) {
@@ -466,7 +466,7 @@ void Interpreter::parse_default(const Token& kw) {
   for (;;) {
     Token t = next();
     if (t.is(Sym::RBrace)) break;
-    if (t.kind == Tok::End) fail(kw, "unclosed '{' (end of file reached before its '}')");
+    if (t.kind == Tok::End) fail_unclosed(kw);
     if (t.is(Kw::k_texture)) {
       auto tex = parse_texture(t);
       d->pigment = tex->pigment;

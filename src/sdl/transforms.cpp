@@ -99,7 +99,7 @@ scene::Transform Interpreter::parse_transform_block() {
       continue;
     }
     if (try_transform(t, out)) continue;
-    if (t.kind == Tok::End) fail(open, "unclosed '{' (end of file reached before its '}')");
+    if (t.kind == Tok::End) fail_unclosed(open);
     fail(t, "expected a transformation in transform { }, found " + describe(t));
   }
 }
