@@ -13,7 +13,10 @@
 #include "math/matrix.h"
 #include "math/vec.h"
 #include "scene/color.h"
+#include "scene/atmosphere.h"
 #include "scene/implicit_shapes.h"
+#include "scene/media.h"
+#include "scene/pattern.h"
 #include "scene/solid_shapes.h"
 #include "scene/source_location.h"
 
@@ -28,56 +31,6 @@ using math::Vec3;
 struct Pigment;
 using PigmentPtr = std::shared_ptr<const Pigment>;
 
-enum class PatternKind {
-  Solid,    // a plain colour
-  Checker,  // two entries
-  ImageMap,  // Pigment::image
-  // POV-Ray 3.7's other patterns, kept with their parameters (Pigment::params) and modifiers;
-  // docs/textures.md lists the ones the renderer draws (it warns about the others).
-  Agate, Aoi, Average, Boxed, Bozo, Brick, Bumps, Cells, Crackle, Cubic, Cylindrical, DensityFile,
-  Dents, Facets, Function, Gradient, Granite, Hexagon, ImagePattern, Julia, Leopard, Magnet, Mandel,
-  Marble, Object, Onion, Pavement, PigmentPattern, Planar, Quilted, Radial, Ripples, Slope,
-  Spherical, Spiral1, Spiral2, Spotted, Square, Tiling, Triangular, Waves, Wood, Wrinkles,
-  Unsupported,  // a pattern the language accepts but Strale does not draw yet (see Scene::unsupported)
-};
-
-// How many colours or pigments a list pattern takes (POV-Ray 3.7); 0: not a list pattern.
-constexpr int pattern_list_size(PatternKind k) {
-  switch (k) {
-    case PatternKind::Checker:
-    case PatternKind::Brick:
-    case PatternKind::Object:
-      return 2;
-    case PatternKind::Hexagon:
-      return 3;
-    case PatternKind::Square:
-      return 4;
-    case PatternKind::Triangular:
-    case PatternKind::Cubic:
-      return 6;
-    default:
-      return 0;
-  }
-}
-
-// How a pattern's value in [0, 1] is reshaped after frequency and phase (POV-Ray's wave types).
-enum class WaveType { Ramp, Sine, Triangle, Scallop, Cubic, Poly };
-
-// One warp { } of a pattern, in the order written; fields unused by a kind keep their defaults.
-struct Warp {
-  enum class Kind { Turbulence, Repeat, BlackHole, Cylindrical, Spherical, Toroidal, Planar, Cubic };
-  Kind kind = Kind::Turbulence;
-  Vec3 vector;  // turbulence amount, repeat direction, black_hole centre, orientation, planar normal
-  Vec3 offset, flip;  // repeat
-  Vec3 repeat, turbulence;  // black_hole
-  double radius = 1, strength = 1, falloff = 2;  // black_hole
-  bool inverse = false;                          // black_hole
-  int octaves = 6;                               // turbulence
-  double omega = 0.5, lambda = 2;                // turbulence
-  double dist_exp = 0, major_radius = 1;         // cylindrical, spherical, toroidal
-  double distance = 0;                           // planar
-};
-
 struct ColorMapEntry {
   double value = 0;
   Color color;
@@ -87,80 +40,37 @@ struct PigmentMapEntry {
   PigmentPtr pigment;
 };
 
-struct Object;
-struct ImageMap;
-
-// The parameters of the pattern keywords, with POV-Ray 3.7's defaults; each pattern reads its own.
-struct PatternParams {
-  Vec3 vector;                 // gradient <v>, slope <direction>
-  Vec2 complex;                // julia <c>
-  Vec3 brick_size{8, 3, 4.5};  // brick
-  double mortar = 0.5;         // brick
-  double agate_turb = 1.0;     // agate
-  int iterations = 0;          // julia, mandel, magnet (0: not given)
-  double exponent = 2;         // julia, mandel
-  int magnet_type = 1;         // magnet 1 or 2
-  int interior_type = 0, exterior_type = 1;  // fractals
-  double interior_factor = 1, exterior_factor = 1;
-  Vec3 form{-1, 1, 0};         // crackle
-  double metric = 2;           // crackle
-  double offset = 0;           // crackle
-  bool solid = false;          // crackle
-  double control0 = 1, control1 = 1;  // quilted
-  int arms = 0;                // spiral1, spiral2 (number of arms)
-  int tiling_type = 1;         // tiling
-  int pavement_sides = 3, pavement_tiles = 1, pavement_pattern = 1;
-  int pavement_exterior = 0, pavement_interior = 0, pavement_form = 0;
-  Vec3 slope_altitude;         // slope altitude <v>
-  double slope_lo = 0, slope_hi = 1, altitude_lo = 0, altitude_hi = 1;
-  std::string file;            // density_file df3 "file"
-  int interpolate = 0;         // density_file
-  std::shared_ptr<const Object> object;  // object pattern
-  std::shared_ptr<const ImageMap> image;  // image_pattern
-  PigmentPtr pigment;          // pigment_pattern
-  bool function_given = false;  // function { }
-  ShapeFunction function;       // its compiled program (null: not callable); of x, y, z
-};
-
-// image_map { } (PatternKind::ImageMap): a bitmap over the unit square (POV-Ray 3.7).
-struct ImageMap {
-  std::string file;         // the resolved path (the SDL checks that it exists)
-  std::string format;       // png, jpeg, gif, tga, iff, ppm, pgm, sys, exr, hdr, tiff, bmp
-  int map_type = 0;         // 0 planar, 1 spherical, 2 cylindrical, 5 torus
-  int interpolate = 0;      // 0 none, 2 bilinear, 4 normalised distance
-  bool once = false;        // no repetition outside the unit square (transparent there)
-  double filter_all = 0, transmit_all = 0;
-  std::vector<std::pair<int, double>> filter_index, transmit_index;  // palette entries
-  std::optional<double> gamma;  // `gamma` keyword; unset: the file's own (sRGB for PNG)
-  bool premultiplied = false;
-  SourceLocation where;
-};
-
-struct Pigment {
-  PatternKind pattern = PatternKind::Solid;
-  Color color{0, 0, 0};                 // for Solid
-  std::vector<PigmentPtr> entries;     // for list patterns such as checker
-  Transform transform;                 // pattern space -> object's texture space
-  // uv_mapping: the pattern is evaluated at the surface's (u, v, 0) and then this pigment's own
-  // transforms; the object's transforms no longer move it.
-  bool uv_mapping = false;
-  std::shared_ptr<const ImageMap> image;  // for ImageMap
-  PatternParams params;
+struct Pigment : Pattern {
+  Color color{0, 0, 0};             // for Solid
+  std::vector<PigmentPtr> entries;  // for list patterns such as checker
   // color_map, or pigment_map (average: weights in value); both empty: the pattern's default
   // map (a grey ramp, black at 0 to white at 1, measured from POV-Ray 3.7).
   std::vector<ColorMapEntry> color_map;
   std::vector<PigmentMapEntry> pigment_map;
-  // Modifiers: turbulence (amount per axis; zero = none) with its octaves, omega and lambda;
-  // frequency and phase before the wave shape; warps in order; 0 = the global noise_generator.
-  Vec3 turbulence;
-  int octaves = 6;
-  double omega = 0.5, lambda = 2;
-  double frequency = 1, phase = 0;
-  std::optional<WaveType> wave;  // unset: the pattern's own (triangle for marble and wood)
-  double wave_exponent = 1;      // poly_wave
-  std::vector<Warp> warps;
-  int noise_generator = 0;
-  SourceLocation where;
+};
+
+struct Normal;
+using NormalPtr = std::shared_ptr<const Normal>;
+struct NormalMapEntry {
+  double value = 0;
+  NormalPtr normal;
+};
+// slope_map [value, <height, slope>]
+struct SlopeMapEntry {
+  double value = 0;
+  Vec2 height_slope;
+};
+
+// normal { }: a pattern perturbing the surface normal; `amount` is bump_size or the number after
+// the pattern. bump_map { } is PatternKind::ImageMap with Pattern::image.
+struct Normal : Pattern {
+  double amount = 0.5;
+  std::vector<NormalPtr> entries;  // list patterns such as checker
+  std::vector<NormalMapEntry> normal_map;
+  std::vector<SlopeMapEntry> slope_map;
+  double accuracy = 0.02;  // the step of the patterns whose slope is measured
+  bool no_bump_scale = false;
+  bool bump_use_color = false;  // bump_map: use_color rather than use_index
 };
 
 struct Finish {
@@ -180,20 +90,41 @@ struct Finish {
   double reflection_metallic = 0.0;
   double reflection_exponent = 1.0;  // "exponent" in reflection { } or reflection_exponent
   bool conserve_energy = false;
+  double diffuse_back = 0;  // diffuse's second amount: light from behind a thin surface
+  struct Irid {
+    double amount = 0, thickness = 0, turbulence = 0;
+  };
+  std::optional<Irid> irid;
+  std::optional<Color> subsurface_translucency;  // finish { subsurface { translucency c } }
   double crand = 0.0;
   SourceLocation where;
 };
 
+struct Texture;
+using TexturePtr = std::shared_ptr<const Texture>;
+struct TextureMapEntry {
+  double value = 0;
+  TexturePtr texture;
+};
+
 struct Texture {
   PigmentPtr pigment;  // null: POV-Ray's default (black)
+  NormalPtr normal;    // null: the surface's own normal
   std::shared_ptr<const Finish> finish;  // null: the default finish
+  // A patterned texture (texture { checker T1 T2 }, texture_map, material_map): `pattern` picks
+  // among `entries` or `texture_map`, and pigment, normal and finish are unused.
+  std::shared_ptr<const Pattern> pattern;
+  std::vector<TexturePtr> entries;
+  std::vector<TextureMapEntry> texture_map;
+  // Layered textures (texture { A } texture { B } on one object): bottom first, top last; when
+  // not empty every other field is unused.
+  std::vector<TexturePtr> layers;
   // Texture space -> the owning object's space. The SDL sets it to undo the object's transforms
   // written before the texture, so a texture stays where it was written and then moves with
   // the object's later transforms (POV-Ray's rule).
   Transform transform;
   SourceLocation where;
 };
-using TexturePtr = std::shared_ptr<const Texture>;
 
 struct Interior {
   double ior = 1.0;
@@ -203,6 +134,7 @@ struct Interior {
   Color fade_color{0, 0, 0};
   double dispersion = 1.0;
   int dispersion_samples = 7;
+  std::vector<MediaPtr> media;
 };
 
 // ---------------------------------------------------------------- shapes
@@ -234,6 +166,10 @@ struct Csg {
   // Light sources written inside this CSG, in its object space (the SDL also lists them, with
   // every enclosing transform applied, in Scene::lights; keep these for light groups later).
   std::vector<std::shared_ptr<const Light>> lights;
+  // light_group { }: the lights inside light only the objects inside (and, with global_lights,
+  // the scene's other lights light them too).
+  bool light_group = false;
+  bool global_lights = false;
 };
 
 // A feature that the language accepts but no renderer draws yet: the creation step warns once
@@ -329,6 +265,7 @@ struct Object {
   Shape shape;
   Transform transform;               // object space -> world, applied after the shape's own data
   TexturePtr texture;                // null: inherit from the parent, else the default texture
+  TexturePtr interior_texture;       // the inside surface's texture (null: the same as outside)
   std::shared_ptr<const Interior> interior;
   bool inverse = false;
   bool no_shadow = false;
@@ -342,6 +279,8 @@ struct Object {
   // object's transform applies to them too.
   std::vector<ObjectPtr> clipped_by;
   std::vector<ObjectPtr> bounded_by;
+  std::shared_ptr<const ObjectPhotons> photons;  // photons { } (null: not given)
+  std::optional<double> radiosity_importance;     // radiosity { importance f }
   SourceLocation where;
 };
 
@@ -366,6 +305,8 @@ struct Light {
   bool jitter = false, circular = false, orient = false;
   bool media_interaction = true, media_attenuation = false;
   bool area_illumination = false;
+  std::shared_ptr<const LightPhotons> photons;  // photons { } (null: not given)
+  ObjectPtr projected_through;                  // projected_through { object }
   SourceLocation where;
 };
 
@@ -419,7 +360,8 @@ struct GlobalSettings {
   } radiosity_settings;
   int noise_generator = 2;
   int max_intersections = 64;
-  bool photons = false;  // photons { } given (not rendered yet; see Scene::unsupported)
+  std::shared_ptr<const PhotonSettings> photons;  // photons { } (null: not given)
+  std::optional<SubsurfaceSettings> subsurface;
 };
 
 struct Stats {
@@ -437,6 +379,11 @@ struct Scene {
   GlobalSettings settings;
   double language_version = 3.7;
   bool version_set = false;  // a #version directive was given: 3.7's gamma default depends on it
+  // Atmosphere: every fog and rainbow in order, the sky sphere, and the atmospheric media.
+  std::vector<std::shared_ptr<const Fog>> fogs;
+  std::vector<std::shared_ptr<const Rainbow>> rainbows;
+  std::shared_ptr<const SkySphere> sky_sphere;
+  std::vector<MediaPtr> media;
   Stats stats;
   std::vector<std::string> unsupported;  // "what at file:line:column", for render-time warnings
 };

@@ -59,6 +59,28 @@ const char* value_type_name(ValueType t) {
       return "file handle";
     case ValueType::Spline:
       return "spline";
+    case ValueType::Normal:
+      return "normal";
+    case ValueType::Media:
+      return "media";
+    case ValueType::Density:
+      return "density";
+    case ValueType::PigmentMap:
+      return "pigment_map";
+    case ValueType::NormalMap:
+      return "normal_map";
+    case ValueType::SlopeMap:
+      return "slope_map";
+    case ValueType::TextureMap:
+      return "texture_map";
+    case ValueType::DensityMap:
+      return "density_map";
+    case ValueType::Fog:
+      return "fog";
+    case ValueType::Rainbow:
+      return "rainbow";
+    case ValueType::SkySphere:
+      return "sky_sphere";
   }
   return "?";
 }
@@ -536,6 +558,7 @@ Value Interpreter::parse_rvalue() {
         return parse_array(t);
       case Kw::k_spline:
         return parse_spline(*this, t);
+      // Textures and media: normals, densities and the maps.
       case Kw::k_normal:
       case Kw::k_media:
       case Kw::k_density:
@@ -544,24 +567,29 @@ Value Interpreter::parse_rvalue() {
       case Kw::k_texture_map:
       case Kw::k_slope_map:
       case Kw::k_density_map:
+        return parse_opaque(t);
+      // The atmosphere.
       case Kw::k_fog:
       case Kw::k_rainbow:
-      case Kw::k_sky_sphere: {
-        // Parsed structurally and recorded; the value only names its kind for now.
-        std::string kind(keyword_name(t.kw()));
-        if (Token open = next(); !open.is(Sym::LBrace))
-          fail(open, "expected '{' after " + kind + ", found " + describe(open));
-        skip_block(t, kind);
-        Value v = Value::string(kind);
-        v.type = ValueType::Opaque;
-        return v;
-      }
+      case Kw::k_sky_sphere:
+        return parse_opaque(t);
       default:
         break;
     }
     unget();
   }
   return parse_expression();
+}
+
+// A block of a kind not kept yet: parsed structurally and recorded; the value names its kind.
+Value Interpreter::parse_opaque(const Token& t) {
+  std::string kind(keyword_name(t.kw()));
+  if (Token open = next(); !open.is(Sym::LBrace))
+    fail(open, "expected '{' after " + kind + ", found " + describe(open));
+  skip_block(t, kind);
+  Value v = Value::string(kind);
+  v.type = ValueType::Opaque;
+  return v;
 }
 
 // function [(a, b, ...)] { body }: compiled now (function_compiler.cpp); pattern, pigment,

@@ -151,6 +151,15 @@ class Interpreter {
   std::shared_ptr<const scene::Interior> parse_interior(const Token& open);
   std::shared_ptr<const MaterialValue> parse_material(const Token& open);
   void skip_block(const Token& open, const std::string& what);  // records an unsupported feature
+  Value parse_opaque(const Token& kw);  // expression.cpp: a block of a kind not kept yet
+  // Textures and media (normal.cpp, density.cpp, media.cpp, texture.cpp).
+  scene::NormalPtr parse_normal(const Token& open);
+  scene::DensityPtr parse_density(const Token& open);
+  scene::MediaPtr parse_media(const Token& open);
+  // The atmosphere and photons (atmosphere.cpp, photons.cpp).
+  std::shared_ptr<const scene::Fog> parse_fog(const Token& open);
+  std::shared_ptr<const scene::Rainbow> parse_rainbow(const Token& open);
+  std::shared_ptr<const scene::SkySphere> parse_sky_sphere(const Token& open);
   void parse_object_mods(scene::Object& o, const Token& kw);
   std::shared_ptr<scene::Texture> own_texture(scene::Object& o);
   void parse_default(const Token& kw);

@@ -132,7 +132,12 @@ void Interpreter::parse_object_mods(scene::Object& o, const Token& kw) {
         break;
       }
       case Kw::k_normal:
-      case Kw::k_interior_texture:
+      case Kw::k_interior_texture: {  // textures
+        expect_lbrace(std::string(keyword_name(t.kw())).c_str());
+        skip_block(t, "object " + std::string(keyword_name(t.kw())));
+        break;
+      }
+      // Photons and radiosity.
       case Kw::k_photons:
       case Kw::k_radiosity: {
         expect_lbrace(std::string(keyword_name(t.kw())).c_str());

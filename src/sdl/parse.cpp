@@ -42,10 +42,15 @@ void Interpreter::parse_top_level(const Token& t) {
         expect_rbrace(t);
         return;
       }
+      case Kw::k_media: {  // atmospheric media
+        expect_lbrace("media");
+        skip_block(t, "media");
+        return;
+      }
+      // The atmosphere.
       case Kw::k_fog:
       case Kw::k_sky_sphere:
-      case Kw::k_rainbow:
-      case Kw::k_media: {
+      case Kw::k_rainbow: {
         expect_lbrace(std::string(keyword_name(t.kw())).c_str());
         skip_block(t, std::string(keyword_name(t.kw())));
         return;

@@ -131,7 +131,7 @@ void Interpreter::parse_global_settings(const Token& kw) {
         break;
       case Kw::k_photons: {
         expect_lbrace("photons");
-        g.photons = true;
+        g.photons = std::make_shared<scene::PhotonSettings>();
         skip_block(t, "photons");
         break;
       }

@@ -36,7 +36,18 @@ enum class ValueType : uint8_t {
   Material,
   Array,
   Curve,   // nurbs_curve { }, bspline_curve { }, ... (Strale)
-  Opaque,  // a declared feature not handled yet (sky_sphere, normal, ...); ref holds its kind
+  Opaque,  // a declared feature not handled yet; ref holds its kind
+  Normal,
+  Media,
+  Density,
+  PigmentMap,  // a Pigment holding only its pigment_map
+  NormalMap,   // a Normal holding only its normal_map
+  SlopeMap,    // a Normal holding only its slope_map
+  TextureMap,  // a Texture holding only its texture_map
+  DensityMap,  // a Density holding only its density_map
+  Fog,
+  Rainbow,
+  SkySphere,
   File,    // a #fopen handle; v[0] indexes Interpreter::open_files_
   Spline
 };
@@ -103,7 +114,9 @@ using ValueRef =
                  std::shared_ptr<const FunctionDef>, std::shared_ptr<const ColorMap>,
                  std::shared_ptr<const MaterialValue>, std::shared_ptr<const ArrayValue>,
                  std::shared_ptr<const SplineValue>,
-                 std::shared_ptr<const scene::Curve>>;
+                 std::shared_ptr<const scene::Curve>, scene::NormalPtr, scene::MediaPtr,
+                 scene::DensityPtr, std::shared_ptr<const scene::Fog>,
+                 std::shared_ptr<const scene::Rainbow>, std::shared_ptr<const scene::SkySphere>>;
 
 struct Value {
   ValueType type = ValueType::None;
