@@ -9,6 +9,7 @@
 #include "render/gamma.h"
 #include "image/image.h"
 #include "image/image_io.h"
+#include "shapes/blob.h"
 #include "shapes/box.h"
 #include "shapes/cone.h"
 #include "shapes/csg.h"
@@ -21,6 +22,7 @@
 #include "shapes/polynomial.h"
 #include "shapes/smooth_triangle.h"
 #include "shapes/sphere.h"
+#include "shapes/torus.h"
 #include "shapes/transformed.h"
 #include "shapes/triangle.h"
 
@@ -284,6 +286,37 @@ class Builder {
   ShapePtr make_shape(const scene::Ovus&, const Transform&, const shading::Material*,
                       const scene::Interior*) {
     return nullptr;
+  }
+
+  ShapePtr make_shape(const scene::Torus& t, const Transform& w, const shading::Material*,
+                      const scene::Interior*) {
+    return wrap(std::make_unique<shapes::Torus>(t.major, t.minor), w);
+  }
+  ShapePtr make_shape(const scene::Blob& b, const Transform& w, const shading::Material*,
+                      const scene::Interior* i) {
+    std::vector<shapes::BlobComponentShape> comps;
+    std::vector<const scene::BlobComponent*> textured;
+    for (const scene::BlobComponent& c : b.components) {
+      shapes::BlobComponentShape s;
+      s.cylinder = c.kind == scene::BlobComponent::Kind::Cylinder;
+      s.center = c.center;
+      s.end = c.end;
+      s.radius = c.radius;
+      s.strength = c.strength;
+      s.transform = c.transform;
+      if (c.texture) {
+        textured.push_back(&c);
+        s.part = int(textured.size());
+      }
+      comps.push_back(s);
+    }
+    auto blob = std::make_unique<shapes::Blob>(std::move(comps), b.threshold,
+                                               int(textured.size()) + 1);
+    // A component's texture moves with the component (its transform, then the blob's).
+    for (size_t k = 0; k < textured.size(); ++k)
+      blob->part(int(k + 1)).material =
+          material(textured[k]->texture.get(), i, textured[k]->transform.then(w));
+    return wrap(std::move(blob), w);
   }
 
   // The heights of a height field: a PNG's grey levels (its bottom row at z = 0), or the

@@ -410,7 +410,10 @@ bool Interpreter::parse_solid_object(const Token& kw, scene::Object& o) {
     default:
       return false;
   }
-  note_unsupported(kw, "object '" + std::string(keyword_name(kw.kw())) + "'");
+  // The renderer draws these; the rest are kept in the description and reported.
+  static constexpr Kw kDrawn[] = {Kw::k_torus, Kw::k_blob};
+  if (std::find(std::begin(kDrawn), std::end(kDrawn), kw.kw()) == std::end(kDrawn))
+    note_unsupported(kw, "object '" + std::string(keyword_name(kw.kw())) + "'");
   return true;
 }
 

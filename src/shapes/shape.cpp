@@ -34,6 +34,22 @@ const char* shape_kind_name(ShapeKind kind) {
       return "Isosurface";
     case ShapeKind::Polynomial:
       return "Polynomial";
+    case ShapeKind::Torus:
+      return "Torus";
+    case ShapeKind::Blob:
+      return "Blob";
+    case ShapeKind::BicubicPatch:
+      return "Bicubic Patch";
+    case ShapeKind::Prism:
+      return "Prism";
+    case ShapeKind::Superellipsoid:
+      return "Superellipsoid";
+    case ShapeKind::Sor:
+      return "Surface of Revolution";
+    case ShapeKind::Lathe:
+      return "Lathe";
+    case ShapeKind::SphereSweep:
+      return "Sphere Sweep";
     case ShapeKind::Count:
       break;
   }

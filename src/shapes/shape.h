@@ -53,6 +53,14 @@ enum class ShapeKind {
   HeightField,
   Isosurface,
   Polynomial,
+  Torus,
+  Blob,
+  BicubicPatch,
+  Prism,
+  Superellipsoid,
+  Sor,
+  Lathe,
+  SphereSweep,
   Count
 };
 

@@ -34,9 +34,12 @@ TEST(SolidObjects, TorusAndModifiers) {
   ASSERT_TRUE(s.objects[0]->texture && s.objects[0]->texture->pigment);
   EXPECT_EQ(s.objects[0]->texture->pigment->color, scene::Color(1, 1, 1));
   EXPECT_EQ(s.objects[0]->transform.point(Vec3()), Vec3(0, 1, 0));
-  // Each shape not drawn yet is listed once for the render-time warning, with its place.
-  ASSERT_EQ(s.unsupported.size(), 2u);
-  EXPECT_EQ(s.unsupported[0], "object 'torus' at test.pov:1:1");
+  // The torus is drawn, so not listed; each use of a shape not drawn yet is listed for the
+  // render-time warning, with its place.
+  EXPECT_TRUE(s.unsupported.empty());
+  auto u = parse("torus { 1 0.1 }\ntext { internal 1 \"a\" 1, 0 }\ntext { internal 1 \"b\" 1, 0 }");
+  ASSERT_EQ(u.unsupported.size(), 2u);
+  EXPECT_EQ(u.unsupported[0], "object 'text' at test.pov:2:1");
 }
 
 // sturm and hierarchy also after other modifiers, as POV-Ray takes them; hierarchy only on

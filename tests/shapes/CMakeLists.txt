@@ -1,0 +1,3 @@
+add_executable(shapes_test torus_test.cpp blob_test.cpp)
+target_link_libraries(shapes_test PRIVATE strale_shapes GTest::gtest_main)
+gtest_discover_tests(shapes_test)
