@@ -9,6 +9,7 @@
 #include "render/gamma.h"
 #include "image/image.h"
 #include "image/image_io.h"
+#include "shapes/bicubic_patch.h"
 #include "shapes/blob.h"
 #include "shapes/box.h"
 #include "shapes/cone.h"
@@ -20,8 +21,10 @@
 #include "shapes/plane.h"
 #include "shapes/polygon.h"
 #include "shapes/polynomial.h"
+#include "shapes/prism.h"
 #include "shapes/smooth_triangle.h"
 #include "shapes/sphere.h"
+#include "shapes/superellipsoid.h"
 #include "shapes/torus.h"
 #include "shapes/transformed.h"
 #include "shapes/triangle.h"
@@ -319,6 +322,38 @@ class Builder {
     return wrap(std::move(blob), w);
   }
 
+  ShapePtr make_shape(const scene::BicubicPatch& b, const Transform& w, const shading::Material*,
+                      const scene::Interior*) {
+    shapes::PatchNet net;
+    std::copy_n(b.points.begin(), std::min<size_t>(16, b.points.size()), net.begin());
+    return std::make_unique<shapes::Mesh>(
+        shapes::bicubic_patch_mesh(net, b.u_steps, b.v_steps, b.flatness, w));
+  }
+  static shapes::ProfileKind profile_kind(scene::ProfileSpline s) {
+    switch (s) {
+      case scene::ProfileSpline::Quadratic:
+        return shapes::ProfileKind::Quadratic;
+      case scene::ProfileSpline::Cubic:
+        return shapes::ProfileKind::Cubic;
+      case scene::ProfileSpline::Bezier:
+        return shapes::ProfileKind::Bezier;
+      case scene::ProfileSpline::Linear:
+        break;
+    }
+    return shapes::ProfileKind::Linear;
+  }
+  ShapePtr make_shape(const scene::Prism& p, const Transform& w, const shading::Material*,
+                      const scene::Interior*) {
+    auto outline = shapes::closed_outlines(profile_kind(p.spline), p.points);
+    if (outline.empty()) return nullptr;
+    return wrap(std::make_unique<shapes::Prism>(std::move(outline), p.height1, p.height2,
+                                                p.sweep == scene::Prism::Sweep::Conic, p.open),
+                w);
+  }
+  ShapePtr make_shape(const scene::Superellipsoid& s, const Transform& w, const shading::Material*,
+                      const scene::Interior*) {
+    return wrap(std::make_unique<shapes::Superellipsoid>(s.e, s.n), w);
+  }
   // The heights of a height field: a PNG's grey levels (its bottom row at z = 0), or the
   // function (or pigment's grey) at (x, 1 - z, 0) of the unit square, clipped to [0, 1].
   bool height_grid(const scene::HeightField& h, shapes::HeightGrid& g) {

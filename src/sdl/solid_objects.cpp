@@ -411,7 +411,8 @@ bool Interpreter::parse_solid_object(const Token& kw, scene::Object& o) {
       return false;
   }
   // The renderer draws these; the rest are kept in the description and reported.
-  static constexpr Kw kDrawn[] = {Kw::k_torus, Kw::k_blob};
+  static constexpr Kw kDrawn[] = {Kw::k_torus, Kw::k_blob, Kw::k_bicubic_patch, Kw::k_prism,
+                                  Kw::k_superellipsoid};
   if (std::find(std::begin(kDrawn), std::end(kDrawn), kw.kw()) == std::end(kDrawn))
     note_unsupported(kw, "object '" + std::string(keyword_name(kw.kw())) + "'");
   return true;

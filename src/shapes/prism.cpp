@@ -1,0 +1,149 @@
+#include "shapes/prism.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "shapes/polynomial.h"
+
+namespace strale::shapes {
+
+namespace {
+
+// The roots of c[0] + c[1] s + c[2] s^2 + c[3] s^3 in [0, 1) (0 itself counts, 1 belongs to
+// the next segment).
+std::vector<double> unit_roots(const double (&c)[4]) {
+  std::vector<double> r = real_roots({c[0], c[1], c[2], c[3]}, 0, 1);
+  if (c[0] == 0) r.insert(r.begin(), 0.0);
+  return r;
+}
+
+}  // namespace
+
+Prism::Prism(std::vector<Segment2> outline, double height1, double height2, bool conic, bool open)
+    : Shape(ShapeKind::Prism),
+      segs_(std::move(outline)),
+      y0_(std::min(height1, height2)),
+      y1_(std::max(height1, height2)),
+      conic_(conic),
+      open_(open) {
+  constexpr double inf = BBox::kInf;
+  Vec2 lo{inf, inf}, hi{-inf, -inf};
+  for (const Segment2& s : segs_) s.extend_bounds(lo, hi);
+  if (segs_.empty()) return;
+  size_ = std::max({hi.x - lo.x, hi.y - lo.y, 1e-9});
+  if (!conic_) {
+    bounds_ = {{lo.x, y0_, lo.y}, {hi.x, y1_, hi.y}};
+  } else {  // the outline scaled by y: its extremes are at the end heights
+    for (double y : {y0_, y1_}) {
+      bounds_.extend(Vec3(lo.x * y, y, lo.y * y));
+      bounds_.extend(Vec3(hi.x * y, y, hi.y * y));
+    }
+  }
+}
+
+bool Prism::inside_outline(double x, double z) const {
+  // Crossings of the ray from (x, z) towards +x.
+  int crossings = 0;
+  for (const Segment2& s : segs_) {
+    double c[4] = {s.y[0] - z, s.y[1], s.y[2], s.y[3]};
+    for (double r : unit_roots(c))
+      if (s.at(r).x > x) ++crossings;
+  }
+  return crossings % 2 == 1;
+}
+
+bool Prism::contains(const Vec3& p) const {
+  if (!(p.y >= y0_ && p.y <= y1_) || segs_.empty()) return false;
+  if (!conic_) return inside_outline(p.x, p.z);
+  if (!(p.y != 0)) return false;
+  return inside_outline(p.x / p.y, p.z / p.y);
+}
+
+Vec3 Prism::outward(const Vec3& p, Vec3 n) const {
+  double len = length(n);
+  if (!(len > 0)) return {0, 1, 0};
+  n = n / len;
+  // The side of the outline's interior decides the sign (sub-outlines may wind either way).
+  double scale = conic_ ? std::max(std::fabs(p.y), 1e-9) : 1.0;
+  Vec3 q = p + n * (1e-7 * size_ * scale);
+  double y = conic_ ? q.y : 1.0;
+  if (conic_ && !(y != 0)) return n;
+  return inside_outline(q.x / y, q.z / y) ? -n : n;
+}
+
+void Prism::hits(const Ray& ray, double tmin, double tmax, std::vector<Hit>& out) const {
+  if (segs_.empty()) return;
+  Vec3 inv{1 / ray.direction.x, 1 / ray.direction.y, 1 / ray.direction.z};
+  double b0 = tmin, b1 = tmax;
+  // A box a hair larger, so that hits right on it are kept.
+  Vec3 pad = (bounds_.hi - bounds_.lo) * 1e-9 + Vec3(1e-12, 1e-12, 1e-12);
+  BBox box{bounds_.lo - pad, bounds_.hi + pad};
+  if (!box.intersect(ray.origin, inv, b0, b1)) return;
+  const Vec3& o = ray.origin;
+  const Vec3& d = ray.direction;
+  auto push = [&](double t, const Vec3& n) {
+    if (!(t > tmin && t < tmax)) return;
+    Hit h;
+    h.t = t;
+    h.normal = n;
+    h.shape = this;
+    out.push_back(h);
+  };
+  // Caps: the planes y = y0 and y = y1, inside the outline there.
+  if (!open_ && d.y != 0) {
+    for (double y : {y0_, y1_}) {
+      double t = (y - o.y) / d.y;
+      if (!(t > tmin && t < tmax)) continue;
+      Vec3 p = ray.at(t);
+      double k = conic_ ? y : 1.0;
+      if (conic_ && !(k != 0)) continue;
+      if (inside_outline(p.x / k, p.z / k)) push(t, Vec3(0, y == y0_ ? -1 : 1, 0));
+    }
+  }
+  // Sides.
+  for (const Segment2& s : segs_) {
+    double c[4];
+    if (!conic_) {
+      // (x(s) - ox) dz - (z(s) - oz) dx = 0
+      for (int k = 0; k < 4; ++k) c[k] = s.x[k] * d.z - s.y[k] * d.x;
+      c[0] += -o.x * d.z + o.z * d.x;
+    } else {
+      // x(s) (oz dy - oy dz) + z(s) (oy dx - ox dy) + (ox dz - oz dx) = 0
+      double kx = o.z * d.y - o.y * d.z, kz = o.y * d.x - o.x * d.y;
+      for (int k = 0; k < 4; ++k) c[k] = s.x[k] * kx + s.y[k] * kz;
+      c[0] += o.x * d.z - o.z * d.x;
+    }
+    for (double r : unit_roots(c)) {
+      Vec2 q = s.at(r), tg = s.tangent(r);
+      double t;
+      if (!conic_) {
+        t = std::fabs(d.x) > std::fabs(d.z) ? (q.x - o.x) / d.x : (q.y - o.z) / d.z;
+      } else {
+        // x(s) (oy + t dy) = ox + t dx, likewise z: the better conditioned one.
+        double ax = q.x * d.y - d.x, az = q.y * d.y - d.z;
+        t = std::fabs(ax) > std::fabs(az) ? (o.x - q.x * o.y) / ax : (o.z - q.y * o.y) / az;
+      }
+      if (!std::isfinite(t) || !(t > tmin && t < tmax)) continue;
+      Vec3 p = ray.at(t);
+      if (!(p.y >= y0_ && p.y <= y1_)) continue;
+      Vec3 n = conic_ ? Vec3(-tg.y, q.x * tg.y - q.y * tg.x, tg.x) : Vec3(-tg.y, 0, tg.x);
+      push(t, outward(p, n));
+    }
+  }
+}
+
+bool Prism::intersect(const Ray& ray, double tmin, double tmax, Hit& hit) const {
+  thread_local std::vector<Hit> buf;
+  buf.clear();
+  hits(ray, tmin, tmax, buf);
+  if (buf.empty()) return false;
+  hit = *std::min_element(buf.begin(), buf.end(),
+                          [](const Hit& a, const Hit& b) { return a.t < b.t; });
+  return true;
+}
+
+void Prism::intersect_all(const Ray& ray, double tmin, std::vector<Hit>& out) const {
+  hits(ray, tmin, BBox::kInf, out);
+}
+
+}  // namespace strale::shapes
