@@ -17,12 +17,14 @@
 #include "shapes/disc.h"
 #include "shapes/height_field.h"
 #include "shapes/isosurface.h"
+#include "shapes/lathe.h"
 #include "shapes/mesh.h"
 #include "shapes/plane.h"
 #include "shapes/polygon.h"
 #include "shapes/polynomial.h"
 #include "shapes/prism.h"
 #include "shapes/smooth_triangle.h"
+#include "shapes/sor.h"
 #include "shapes/sphere.h"
 #include "shapes/superellipsoid.h"
 #include "shapes/torus.h"
@@ -353,6 +355,16 @@ class Builder {
   ShapePtr make_shape(const scene::Superellipsoid& s, const Transform& w, const shading::Material*,
                       const scene::Interior*) {
     return wrap(std::make_unique<shapes::Superellipsoid>(s.e, s.n), w);
+  }
+  ShapePtr make_shape(const scene::Lathe& l, const Transform& w, const shading::Material*,
+                      const scene::Interior*) {
+    auto profile = shapes::open_profile(profile_kind(l.spline), l.points);
+    if (profile.empty()) return nullptr;
+    return wrap(std::make_unique<shapes::Lathe>(std::move(profile)), w);
+  }
+  ShapePtr make_shape(const scene::Sor& s, const Transform& w, const shading::Material*,
+                      const scene::Interior*) {
+    return wrap(std::make_unique<shapes::Sor>(s.points, s.open), w);
   }
   // The heights of a height field: a PNG's grey levels (its bottom row at z = 0), or the
   // function (or pigment's grey) at (x, 1 - z, 0) of the unit square, clipped to [0, 1].

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "shapes/polynomial.h"
+
 namespace strale::shapes {
 
 namespace {
@@ -55,6 +57,18 @@ Segment2 make_segment(ProfileKind kind, const Vec2& a, const Vec2& b, const Vec2
   set_coeffs(s.x, a.x, b.x, c.x, d.x, kind);
   set_coeffs(s.y, a.y, b.y, c.y, d.y, kind);
   return s;
+}
+
+bool inside_curves(const std::vector<Segment2>& segs, double x, double y) {
+  int crossings = 0;
+  for (const Segment2& s : segs) {
+    // Roots of y(s) = y in [0, 1): 1 belongs to the next segment.
+    std::vector<double> r = real_roots({s.y[0] - y, s.y[1], s.y[2], s.y[3]}, 0, 1);
+    if (s.y[0] == y) r.push_back(0);
+    for (double u : r)
+      if (s.at(u).x > x) ++crossings;
+  }
+  return crossings % 2 == 1;
 }
 
 std::vector<Segment2> open_profile(ProfileKind kind, const std::vector<Vec2>& p) {

@@ -31,6 +31,9 @@ struct Segment2 {
 // a, b, c, d are its four points).
 Segment2 make_segment(ProfileKind kind, const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
 
+// Even-odd: whether (x, y) is inside the curves (crossings of the ray towards +x).
+bool inside_curves(const std::vector<Segment2>& segs, double x, double y);
+
 // A lathe's open profile: every segment the points make.
 std::vector<Segment2> open_profile(ProfileKind kind, const std::vector<Vec2>& p);
 // A prism's closed sub-outlines (as the SDL closed them), without the joins between them.

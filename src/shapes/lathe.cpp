@@ -1,0 +1,114 @@
+#include "shapes/lathe.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "shapes/polynomial.h"
+
+namespace strale::shapes {
+
+namespace {
+
+// Product of two coefficient lists (ascending powers).
+std::vector<double> mul(const std::vector<double>& a, const std::vector<double>& b) {
+  std::vector<double> r(a.size() + b.size() - 1, 0.0);
+  for (size_t i = 0; i < a.size(); ++i)
+    for (size_t j = 0; j < b.size(); ++j) r[i + j] += a[i] * b[j];
+  return r;
+}
+
+}  // namespace
+
+Lathe::Lathe(std::vector<Segment2> profile) : Shape(ShapeKind::Lathe), segs_(std::move(profile)) {
+  if (segs_.empty()) return;
+  constexpr double inf = BBox::kInf;
+  Vec2 lo{inf, inf}, hi{-inf, -inf};
+  for (const Segment2& s : segs_) s.extend_bounds(lo, hi);
+  double r = std::max(std::fabs(lo.x), std::fabs(hi.x));
+  bounds_ = {{-r, lo.y, -r}, {r, hi.y, r}};
+  size_ = std::max({r, hi.y - lo.y, 1e-9});
+}
+
+bool Lathe::contains(const Vec3& p) const {
+  return inside_curves(segs_, std::sqrt(p.x * p.x + p.z * p.z), p.y);
+}
+
+Hit Lathe::make_hit(const Ray& ray, double t, const Segment2& seg, double s) const {
+  Hit h;
+  h.t = t;
+  h.shape = this;
+  Vec3 p = ray.at(t);
+  double rho = std::sqrt(p.x * p.x + p.z * p.z);
+  Vec2 tg = seg.tangent(s);
+  // The meridian's normal (y', -r') turned to the hit's azimuth; r may be negative.
+  double sign = seg.at(s).x < 0 ? -1 : 1;
+  Vec3 radial = rho > 0 ? Vec3(p.x / rho, 0, p.z / rho) : Vec3(1, 0, 0);
+  Vec3 n = radial * (tg.y * sign) + Vec3(0, -tg.x, 0);
+  double len = length(n);
+  n = len > 0 ? n / len : Vec3(0, 1, 0);
+  // Outward: a step along it leaves the solid.
+  Vec3 q = p + n * (1e-7 * size_);
+  if (inside_curves(segs_, std::sqrt(q.x * q.x + q.z * q.z), q.y)) n = -n;
+  h.normal = n;
+  return h;
+}
+
+void Lathe::hits(const Ray& ray, double tmin, double tmax, std::vector<Hit>& out) const {
+  if (segs_.empty()) return;
+  Vec3 inv{1 / ray.direction.x, 1 / ray.direction.y, 1 / ray.direction.z};
+  double b0 = tmin, b1 = tmax;
+  Vec3 pad = (bounds_.hi - bounds_.lo) * 1e-9 + Vec3(1e-12, 1e-12, 1e-12);
+  BBox box{bounds_.lo - pad, bounds_.hi + pad};
+  if (!box.intersect(ray.origin, inv, b0, b1)) return;
+  const Vec3 &o = ray.origin, &d = ray.direction;
+  // The squared distance from the axis along the ray: A t^2 + B t + C.
+  double A = d.x * d.x + d.z * d.z, B = 2 * (o.x * d.x + o.z * d.z), C = o.x * o.x + o.z * o.z;
+  bool level = std::fabs(d.y) <= 1e-12 * length(d);
+  for (const Segment2& seg : segs_) {
+    std::vector<double> ys(seg.y, seg.y + 4), rs(seg.x, seg.x + 4);
+    if (level) {
+      ys[0] -= o.y;
+      for (double s : real_roots(ys, 0, 1)) {
+        double r = seg.at(s).x;
+        double t0, t1;
+        int n = solve_half_quadratic(A, 0.5 * B, C - r * r, t0, t1);
+        for (int k = 0; k < n; ++k) {
+          double t = k ? t1 : t0;
+          if (t > tmin && t < tmax) out.push_back(make_hit(ray, t, seg, s));
+        }
+      }
+      continue;
+    }
+    // With u = y(s) - oy: A u^2 + B dy u + (C - r(s)^2) dy^2 = 0, degree 6 in s.
+    std::vector<double> u = ys;
+    u[0] -= o.y;
+    std::vector<double> poly = mul(u, u);
+    for (double& c : poly) c *= A;
+    for (size_t k = 0; k < u.size(); ++k) poly[k] += B * d.y * u[k];
+    std::vector<double> r2 = mul(rs, rs);
+    poly[0] += C * d.y * d.y;
+    for (size_t k = 0; k < r2.size(); ++k) poly[k] -= r2[k] * d.y * d.y;
+    std::vector<double> roots = real_roots(poly, 0, 1);
+    if (poly[0] == 0) roots.push_back(0);
+    for (double s : roots) {
+      double t = (seg.at(s).y - o.y) / d.y;
+      if (t > tmin && t < tmax) out.push_back(make_hit(ray, t, seg, s));
+    }
+  }
+}
+
+bool Lathe::intersect(const Ray& ray, double tmin, double tmax, Hit& hit) const {
+  thread_local std::vector<Hit> buf;
+  buf.clear();
+  hits(ray, tmin, tmax, buf);
+  if (buf.empty()) return false;
+  hit = *std::min_element(buf.begin(), buf.end(),
+                          [](const Hit& a, const Hit& b) { return a.t < b.t; });
+  return true;
+}
+
+void Lathe::intersect_all(const Ray& ray, double tmin, std::vector<Hit>& out) const {
+  hits(ray, tmin, BBox::kInf, out);
+}
+
+}  // namespace strale::shapes
