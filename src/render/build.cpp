@@ -40,6 +40,9 @@ using math::Vec3;
 using shapes::Shape;
 using ShapePtr = std::unique_ptr<Shape>;
 
+class Builder;
+LightInfo make_light(const scene::Light& l, Builder& b);
+
 class Builder {
  public:
   Builder(RenderScene& out, const std::function<void(const std::string&)>& warn,
@@ -216,6 +219,16 @@ class Builder {
       // A difference is the first child intersected with the inverse of the rest.
       if (c.kind == scene::CsgKind::Difference && k > 0) s->inverted = !s->inverted;
       kids.push_back(std::move(s));
+    }
+    if (c.light_group) {  // its lights light the whole scene for now (the SDL warned)
+      for (const auto& l : c.lights) {
+        scene::Light lw = *l;
+        lw.location = w.point(l->location);
+        lw.point_at = w.point(l->point_at);
+        lw.axis1 = w.vector(l->axis1);
+        lw.axis2 = w.vector(l->axis2);
+        out_.lights.push_back(make_light(lw, *this));
+      }
     }
     if (kids.empty()) return nullptr;
     shapes::CsgOp op = shapes::CsgOp::Union;
@@ -518,6 +531,11 @@ std::unique_ptr<RenderScene> build_scene(const scene::Scene& sc,
   out->settings = sc.settings;
   out->background = shading::Rgb(sc.background);
   out->background_transmit = sc.background.t;
+  shading::PigmentContext sky_context = pc;
+  sky_context.warn = [&warn](const std::string& what) {
+    if (warn) warn("unsupported feature: " + what);
+  };
+  out->atmosphere = Atmosphere(sc, sky_context);
   for (const scene::Light& l : sc.lights) out->lights.push_back(make_light(l, b));
 
   std::vector<const Shape*> finite;
@@ -525,6 +543,7 @@ std::unique_ptr<RenderScene> build_scene(const scene::Scene& sc,
     if (!obj) continue;
     ShapePtr s = b.make(*obj, Transform{}, nullptr, nullptr);
     if (!s) continue;
+    if (!obj->hollow && s->inside(sc.camera.location)) ++out->camera_inside;
     if (s->bounds().is_finite())
       finite.push_back(s.get());
     else

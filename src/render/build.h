@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "accel/bvh.h"
+#include "render/atmosphere.h"
 #include "render/camera.h"
 #include "scene/description.h"
 #include "shading/material.h"
@@ -48,6 +49,8 @@ struct RenderScene {
   scene::GlobalSettings settings;
   CameraModel camera{scene::Camera{}};
   size_t finite_count = 0;
+  Atmosphere atmosphere;  // sky_sphere and fog
+  int camera_inside = 0;  // solid (not hollow) objects holding the camera: no fog along its rays
 };
 
 // Builds the render objects; `warn` receives one line per unsupported feature (may be empty).

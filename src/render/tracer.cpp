@@ -165,28 +165,40 @@ Rgb Tracer::light_through(const Vec3& p, const Vec3& dir, double dist, size_t li
   return f;
 }
 
-TraceResult Tracer::trace(const Ray& ray, int level, double weight, ThreadStats& st, RayKind kind) {
+TraceResult Tracer::trace(const Ray& ray, int level, double weight, ThreadStats& st, RayKind kind,
+                          int inside) {
   ++st.rays;
   st.max_level = std::max(st.max_level, level);
+  if (inside < 0) inside = scene_.camera_inside;
   Hit hit;
   TraceResult r;
   int skip = kind == RayKind::Camera ? 1 : kind == RayKind::Reflected ? 2 : 0;
+  const Atmosphere& atm = scene_.atmosphere;
+  double depth = kMissDepth;
   if (!nearest(ray, 0, math::BBox::kInf, hit, st, skip)) {
-    r.color = scene_.background;
+    double see_through = 1;
+    r.color =
+        atm.has_sky() ? atm.sky(ray.direction, scene_.background, see_through) : scene_.background;
     r.alpha = 1;
     if (scene_.output_alpha) {
       // POV-Ray with +UA: colours are premultiplied by alpha until the image is written.
-      r.alpha = 1 - scene_.background_transmit;
+      r.alpha = 1 - scene_.background_transmit * see_through;
       r.color *= r.alpha;
     }
-    return r;
+  } else {
+    r.color = shade(ray, hit, level, weight, st, r.alpha, inside);
+    depth = hit.t;
   }
-  r.color = shade(ray, hit, level, weight, st, r.alpha);
+  if (atm.has_fog() && inside == 0) {
+    double transmit = 1 - r.alpha;
+    atm.fog(ray, depth, r.color, transmit);
+    r.alpha = 1 - transmit;
+  }
   return r;
 }
 
 Rgb Tracer::shade(const Ray& ray, const Hit& hit, int level, double weight, ThreadStats& st,
-                  double& alpha) {
+                  double& alpha, int inside) {
   const shading::Material& mat = *hit.shape->material;
   const scene::Finish& fin = mat.finish;
   Vec3 p = ray.at(hit.t);
@@ -237,7 +249,7 @@ Rgb Tracer::shade(const Ray& ray, const Hit& hit, int level, double weight, Thre
       if (w >= bailout) {
         ++st.reflected;
         Vec3 e = n * spawn_epsilon(p);
-        TraceResult rr = trace(Ray{p + e, refl_dir}, level + 1, w, st, RayKind::Reflected);
+        TraceResult rr = trace(Ray{p + e, refl_dir}, level + 1, w, st, RayKind::Reflected, inside);
         col += refl * rr.color;
       }
     }
@@ -258,8 +270,10 @@ Rgb Tracer::shade(const Ray& ray, const Hit& hit, int level, double weight, Thre
         ++st.refracted;
         Vec3 e = n * spawn_epsilon(p);
         bool through = dot(dir, n) < 0;
-        TraceResult tr =
-            trace(Ray{through ? p - e : p + e, dir}, level + 1, w, st, RayKind::Transmitted);
+        // Through the surface: into a solid or out of it (total reflection stays on this side).
+        int next_inside = !through ? inside : entering ? inside + 1 : std::max(0, inside - 1);
+        TraceResult tr = trace(Ray{through ? p - e : p + e, dir}, level + 1, w, st,
+                               RayKind::Transmitted, next_inside);
         col += tf * tr.color;
         alpha = 1 - transmit_all * (1 - tr.alpha);
       }

@@ -31,8 +31,10 @@ class Tracer {
   enum class RayKind { Camera, Reflected, Transmitted };
   // Colour seen along a ray; level 1 is a primary ray, weight its contribution to the pixel.
   // Camera rays skip no_image shapes, reflected rays no_reflection shapes.
+  // `inside`: how many solid (not hollow) objects the ray starts in; POV-Ray draws fog only
+  // along rays inside none. -1: a camera ray (the scene knows where the camera is).
   TraceResult trace(const math::Ray& ray, int level, double weight, ThreadStats& st,
-                    RayKind kind = RayKind::Camera);
+                    RayKind kind = RayKind::Camera, int inside = -1);
 
   // Nearest hit, or false. `primary` skips no_image shapes, `reflected` no_reflection ones.
   bool nearest(const math::Ray& ray, double tmin, double tmax, shapes::Hit& hit, ThreadStats& st,
@@ -40,7 +42,7 @@ class Tracer {
 
  private:
   shading::Rgb shade(const math::Ray& ray, const shapes::Hit& hit, int level, double weight,
-                     ThreadStats& st, double& alpha);
+                     ThreadStats& st, double& alpha, int inside);
   // Fraction of the light that reaches p along the unit vector dir over distance dist.
   shading::Rgb light_through(const math::Vec3& p, const math::Vec3& dir, double dist,
                              size_t light_index, ThreadStats& st);

@@ -19,7 +19,10 @@ using math::Vec3;
 
 struct Pigment;
 
-// fog { }: fog_type 1 constant, 2 ground fog (densest below fog_offset, thinning over fog_alt).
+// fog { }: fog_type 1 constant, 2 ground fog. POV-Ray 3.7 measured: the ground fog's density is
+// 1 at heights (along up) up to fog_offset and 1 / (1 + ((h - fog_offset) / fog_alt)^2) above
+// (half at fog_offset + fog_alt; the manual's squared-sum formula is not what it draws). A
+// distance of 0 turns the fog off. Any other fog_type is taken as 1, as POV-Ray does.
 struct Fog {
   int fog_type = 1;
   double distance = 0;
@@ -29,11 +32,12 @@ struct Fog {
   int octaves = 6;
   double omega = 0.5, lambda = 2;
   double fog_offset = 0, fog_alt = 0;
-  Vec3 up{0, 1, 0};
+  Vec3 up{0, 1, 0};  // as written, then turned by the transforms written after it
   Transform transform;
   SourceLocation where;
 };
 
+// rainbow { }: POV-Ray 3.7 takes no transforms here, and refuses arc_angle < falloff_angle.
 struct Rainbow {
   Vec3 direction;
   double angle = 0, width = 0, distance = 0;
@@ -48,9 +52,12 @@ struct Rainbow {
   SourceLocation where;
 };
 
-// sky_sphere { pigment { } ... }: the pigments, layered in order, seen at the ray's direction.
+// sky_sphere { pigment { } ... }: the pigments, the last on top, evaluated at the ray's unit
+// direction turned by the inverse transform (a direction: translations do nothing, and it is not
+// normalised again). emission scales the sky's own colour, not what shows through it.
 struct SkySphere {
   std::vector<std::shared_ptr<const Pigment>> pigments;
+  Color emission{1, 1, 1};
   Transform transform;
   SourceLocation where;
 };
@@ -68,7 +75,8 @@ struct PhotonSettings {
   double autostop = 0;
   double expand_increase = 0.2;
   int expand_min = 40;
-  double radius = 0;  // 0: automatic
+  // radius gather, multiplier, media gather, media multiplier (0: automatic)
+  double radius = 0, radius_multiplier = 1, media_radius = 0, media_radius_multiplier = 1;
   std::string load_file, save_file;
   SourceLocation where;
 };
@@ -88,10 +96,11 @@ struct LightPhotons {
   SourceLocation where;
 };
 
-// global_settings { subsurface { } }
+// global_settings { subsurface { samples diffuse, single  radiosity b } }
 struct SubsurfaceSettings {
   int samples_diffuse = 50, samples_single = 50;
   bool radiosity = false;
+  SourceLocation where;
 };
 
 }  // namespace strale::scene

@@ -1,6 +1,7 @@
 # The POV-Ray 3.7 scene-language front end: text in, scene description out.
 add_library(strale_sdl STATIC
   arrays.cpp
+  atmosphere.cpp
   camera.cpp
   curve_objects.cpp
   debug_wrap.cpp
@@ -17,6 +18,7 @@ add_library(strale_sdl STATIC
   mesh_objects.cpp
   objects.cpp
   parse.cpp
+  photons.cpp
   pigment.cpp
   settings.cpp
   solid_bounds.cpp

@@ -570,9 +570,11 @@ Value Interpreter::parse_rvalue() {
         return parse_opaque(t);
       // The atmosphere.
       case Kw::k_fog:
+        return Value::of(ValueType::Fog, parse_fog(t));
       case Kw::k_rainbow:
+        return Value::of(ValueType::Rainbow, parse_rainbow(t));
       case Kw::k_sky_sphere:
-        return parse_opaque(t);
+        return Value::of(ValueType::SkySphere, parse_sky_sphere(t));
       default:
         break;
     }

@@ -1,5 +1,6 @@
 // light_source: point, spot, cylinder and parallel lights, area lights, and their transforms.
 #include "sdl/interpreter.h"
+#include "sdl/photons.h"
 
 namespace strale::sdl {
 
@@ -123,10 +124,26 @@ Value Interpreter::parse_light_mods(const Token& kw, scene::Light l) {
         note_unsupported(t, "light_source looks_like (counted, not rendered yet)");
         break;
       }
-      case Kw::k_projected_through:
-      case Kw::k_photons: {
-        expect_lbrace(std::string(keyword_name(t.kw())).c_str());
-        skip_block(t, "light_source " + std::string(keyword_name(t.kw())));
+      case Kw::k_photons:
+        l.photons = parse_light_photons(*this, t, l.photons.get());
+        note_unsupported(t, "light_source photons");
+        break;
+      case Kw::k_projected_through: {  // projected_through { object }, or an identifier
+        expect_lbrace("projected_through");
+        Token o = next();
+        Value* id = o.kind == Tok::Ident ? lookup(o.index) : nullptr;
+        if (id && id->type == ValueType::Object) {
+          l.projected_through = id->get<scene::Object>();
+        } else if (is_object_start(o) && !o.is(Kw::k_light_source)) {
+          Value v = parse_object(o);
+          if (v.type != ValueType::Object)
+            fail(o, "projected_through needs an object, not a light");
+          l.projected_through = v.get<scene::Object>();
+        } else {
+          fail(o, "expected an object in projected_through { }, found " + describe(o));
+        }
+        expect_rbrace(t);
+        note_unsupported(t, "light_source projected_through");
         break;
       }
       default:

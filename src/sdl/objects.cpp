@@ -2,6 +2,8 @@
 #include <cmath>
 
 #include "sdl/interpreter.h"
+#include "sdl/photons.h"
+#include "sdl/statistics.h"
 
 namespace strale::sdl {
 
@@ -35,6 +37,55 @@ bool is_other_shape_keyword(Kw k) {
     default:
       return false;
   }
+}
+
+// light_group { objects and lights [global_lights [b]] [transforms] }: a union whose lights
+// light only its objects. POV-Ray counts its objects as a union's and its lights nowhere.
+Value parse_light_group(Interpreter& in, const Token& kw, std::shared_ptr<scene::Object>& o) {
+  scene::Csg c;
+  c.light_group = true;
+  for (;;) {
+    Token t = in.next();
+    if (t.is(Sym::RBrace)) break;
+    if (t.kind == Tok::End) in.fail_unclosed(kw);
+    scene::Transform tr;
+    if (in.try_transform(t, tr)) {
+      o->transform = o->transform.then(tr);
+      continue;
+    }
+    if (t.is(Kw::k_global_lights)) {
+      c.global_lights = in.parse_bool_optional();
+      continue;
+    }
+    if (!in.is_object_start(t))
+      in.fail(t,
+              "expected an object, a light source, global_lights or a transform in "
+              "light_group { }, found " +
+                  in.describe(t));
+    Value child = in.parse_object(t);
+    // One written after a transform is not moved by it (POV-Ray transforms the group so far).
+    bool moved = !o->transform.is_identity();
+    if (child.type == ValueType::Light) {
+      auto l = child.get<scene::Light>();
+      if (moved) l = std::make_shared<const scene::Light>(transformed(*l, o->transform.inverse()));
+      c.lights.push_back(l);
+    } else {
+      auto obj = child.get<scene::Object>();
+      if (moved) {
+        auto copy = std::make_shared<scene::Object>(*obj);
+        copy->transform = copy->transform.then(o->transform.inverse());
+        if (in.unsplit_.count(obj.get())) {
+          in.unsplit_.insert(copy.get());
+          in.keep_alive_.push_back(copy);
+        }
+        obj = copy;
+      }
+      c.children.push_back(obj);
+    }
+  }
+  if (!c.lights.empty()) in.note_unsupported(kw, "light_group lights (they light the whole scene)");
+  o->shape = std::move(c);
+  return Value::of(ValueType::Object, scene::ObjectPtr(o));
 }
 
 }  // namespace
@@ -139,9 +190,19 @@ void Interpreter::parse_object_mods(scene::Object& o, const Token& kw) {
       }
       // Photons and radiosity.
       case Kw::k_photons:
-      case Kw::k_radiosity: {
-        expect_lbrace(std::string(keyword_name(t.kw())).c_str());
-        skip_block(t, "object " + std::string(keyword_name(t.kw())));
+        o.photons = parse_object_photons(*this, t, o.photons.get());
+        note_unsupported(t, "object photons");
+        break;
+      case Kw::k_radiosity: {  // radiosity { importance f }
+        expect_lbrace("radiosity");
+        for (;;) {
+          Token r = next();
+          if (r.is(Sym::RBrace)) break;
+          if (r.kind == Tok::End) fail_unclosed(t);
+          if (!r.is(Kw::k_importance))
+            fail(r, "expected importance in an object's radiosity { }, found " + describe(r));
+          o.radiosity_importance = parse_float();
+        }
         break;
       }
       case Kw::k_clipped_by:
@@ -402,12 +463,7 @@ Value Interpreter::parse_object(const Token& kw) {
       if (parse_sweep_object(kw, *o)) break;
       if (parse_solid_object(kw, *o)) break;
       if (parse_implicit_object(kw, *o)) break;
-      if (kw.is(Kw::k_light_group)) {
-        std::string name(keyword_name(kw.kw()));
-        o->shape = scene::Unsupported{name, {}};
-        skip_block(kw, "object '" + name + "'");
-        return Value::of(ValueType::Object, scene::ObjectPtr(o));
-      }
+      if (kw.is(Kw::k_light_group)) return parse_light_group(*this, kw, o);
       fail(kw, "not an object");
   }
   parse_object_mods(*o, kw);

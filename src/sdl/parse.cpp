@@ -47,14 +47,22 @@ void Interpreter::parse_top_level(const Token& t) {
         skip_block(t, "media");
         return;
       }
-      // The atmosphere.
-      case Kw::k_fog:
-      case Kw::k_sky_sphere:
-      case Kw::k_rainbow: {
-        expect_lbrace(std::string(keyword_name(t.kw())).c_str());
-        skip_block(t, std::string(keyword_name(t.kw())));
+      // The atmosphere: every fog and rainbow is kept, the last sky_sphere replaces the others.
+      case Kw::k_fog: {
+        auto f = parse_fog(t);
+        const scene::Vec3& turb = f->turbulence;
+        if (turb.x != 0 || turb.y != 0 || turb.z != 0)
+          note_unsupported(t, "fog turbulence (drawn without it)");
+        scene_.fogs.push_back(std::move(f));
         return;
       }
+      case Kw::k_rainbow:
+        scene_.rainbows.push_back(parse_rainbow(t));
+        note_unsupported(t, "rainbow");
+        return;
+      case Kw::k_sky_sphere:
+        scene_.sky_sphere = parse_sky_sphere(t);
+        return;
       default:
         break;
     }

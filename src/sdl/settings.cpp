@@ -1,5 +1,6 @@
 // global_settings { } with its radiosity block.
 #include "sdl/interpreter.h"
+#include "sdl/photons.h"
 
 namespace strale::sdl {
 
@@ -81,6 +82,27 @@ void parse_radiosity(Interpreter& in, const Token& kw, scene::GlobalSettings& g)
   }
 }
 
+// subsurface { samples diffuse, single  radiosity b }
+void parse_subsurface(Interpreter& in, const Token& kw, scene::GlobalSettings& g) {
+  in.expect_lbrace("subsurface");
+  scene::SubsurfaceSettings s = g.subsurface.value_or(scene::SubsurfaceSettings{});
+  s.where = in.where(kw);
+  for (;;) {
+    Token t = in.next();
+    if (t.is(Sym::RBrace)) break;
+    if (t.kind == Tok::End) in.fail_unclosed(kw);
+    if (t.is(Kw::k_samples)) {
+      s.samples_diffuse = static_cast<int>(in.parse_float());
+      s.samples_single = static_cast<int>(in.parse_float_after_comma());
+    } else if (t.is(Kw::k_radiosity)) {
+      s.radiosity = in.parse_bool_optional();
+    } else {
+      in.fail(t, "expected a subsurface item (samples or radiosity), found " + in.describe(t));
+    }
+  }
+  g.subsurface = s;
+}
+
 }  // namespace
 
 void Interpreter::parse_global_settings(const Token& kw) {
@@ -129,17 +151,14 @@ void Interpreter::parse_global_settings(const Token& kw) {
       case Kw::k_radiosity:
         parse_radiosity(*this, t, g);
         break;
-      case Kw::k_photons: {
-        expect_lbrace("photons");
-        g.photons = std::make_shared<scene::PhotonSettings>();
-        skip_block(t, "photons");
+      case Kw::k_photons:
+        g.photons = parse_global_photons(*this, t);
+        note_unsupported(t, "photons");
         break;
-      }
-      case Kw::k_subsurface: {
-        expect_lbrace("subsurface");
-        skip_block(t, "subsurface");
+      case Kw::k_subsurface:
+        parse_subsurface(*this, t, g);
+        note_unsupported(t, "subsurface light transport");
         break;
-      }
       case Kw::k_mm_per_unit:
         parse_float();
         note_unsupported(t, "mm_per_unit");

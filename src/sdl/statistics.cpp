@@ -327,7 +327,7 @@ scene::Light transformed(const scene::Light& l, const scene::Transform& t) {
 void collect_lights(const scene::Object& obj, const scene::Transform& outer,
                     std::vector<scene::Light>& out) {
   const auto* c = std::get_if<scene::Csg>(&obj.shape);
-  if (!c) return;
+  if (!c || c->light_group) return;  // a light group's lights stay with it (POV-Ray counts none)
   scene::Transform t = obj.transform.then(outer);
   for (const auto& l : c->lights) out.push_back(transformed(*l, t));
   for (const auto& child : c->children) collect_lights(*child, t, out);

@@ -54,3 +54,11 @@ if(TARGET strale_sdl)
                         GTest::gtest_main)
   gtest_discover_tests(render_implicit_test)
 endif()
+
+# sky_sphere and fog against closed forms and POV-Ray's measured blends (atmosphere_test.cpp).
+if(TARGET strale_sdl)
+  add_executable(render_atmosphere_test atmosphere_test.cpp)
+  target_link_libraries(render_atmosphere_test PRIVATE strale_render strale_sdl strale_image
+                        GTest::gtest_main)
+  gtest_discover_tests(render_atmosphere_test)
+endif()

@@ -1,0 +1,112 @@
+#include "render/atmosphere.h"
+
+#include <cmath>
+
+namespace strale::render {
+
+using math::Ray;
+using math::Vec3;
+using shading::Rgb;
+
+namespace {
+
+double grey(const Rgb& c) {
+  return 0.297 * c.r + 0.589 * c.g + 0.114 * c.b;  // POV-Ray's greyscale weights
+}
+
+// The integral of the ground fog's density over heights [lo, hi] (relative to fog_offset):
+// 1 below 0, 1 / (1 + (h / alt)^2) above, whose integral is alt * atan(h / alt).
+double ground_integral(double lo, double hi, double alt) {
+  double sum = 0;
+  if (lo < 0) sum += std::min(hi, 0.0) - lo;
+  if (hi > 0 && alt > 0) {
+    double a = std::max(lo, 0.0);
+    sum += alt * (std::atan(hi / alt) - std::atan(a / alt));
+  }
+  return sum;
+}
+
+double ground_density(double h, double alt) {
+  if (h <= 0) return 1;
+  return alt > 0 ? 1 / (1 + (h / alt) * (h / alt)) : 0;
+}
+
+}  // namespace
+
+Atmosphere::Atmosphere(const scene::Scene& sc, const shading::PigmentContext& pigments) {
+  if (const auto& s = sc.sky_sphere) {
+    // Evaluated at the direction turned into the sky's space, so no transform is baked in.
+    for (const auto& p : s->pigments)
+      sky_.push_back(std::make_unique<shading::Pigment>(p.get(), math::Transform{}, pigments));
+    sky_inverse_ = s->transform.inverse();
+    emission_ = Rgb(s->emission);
+  }
+  for (const auto& f : sc.fogs) {
+    if (!f || std::fabs(f->distance) <= 1e-10) continue;  // POV-Ray: a zero distance is no fog
+    FogLayer l;
+    l.type = f->fog_type;
+    l.distance = f->distance;
+    l.color = f->color;
+    l.offset = f->fog_offset;
+    l.alt = f->fog_alt;
+    double n = length(f->up);
+    l.up = n > 0 ? f->up / n : Vec3{0, 1, 0};
+    fogs_.push_back(l);
+  }
+}
+
+// Layers from the top (the last written) down: each shows its colour where it is opaque and
+// lets the rest through, unfiltered between layers; the background below is filtered by the
+// product of the layers' filter colours (measured against POV-Ray 3.7).
+Rgb Atmosphere::sky(const Vec3& dir, const Rgb& background, double& see_through) const {
+  Vec3 p = sky_inverse_.vector(dir);
+  Rgb col, filter{1, 1, 1};
+  double filter_amount = 1, transmit = 1, through = 1;
+  for (auto it = sky_.rbegin(); it != sky_.rend(); ++it) {
+    scene::Color c = (*it)->evaluate(p);
+    col += Rgb(c) * (through * (1 - c.f - c.t));
+    filter = filter * Rgb(c);
+    filter_amount *= c.f;
+    transmit *= c.t;
+    through *= c.f + c.t;
+    if (std::fabs(through) < 1e-10) break;
+  }
+  Rgb behind = filter * filter_amount + Rgb{transmit, transmit, transmit};
+  see_through = grey(behind);
+  return col * emission_ + behind * background;
+}
+
+double Atmosphere::fog_transmittance(const FogLayer& f, const Ray& ray, double depth) {
+  double len = length(ray.direction);
+  double d = depth * len;  // depth is in ray parameter units when the direction is not unit
+  double optical = d;
+  if (f.type == 2) {
+    double h0 = dot(ray.origin, f.up) - f.offset;
+    double k = dot(ray.direction, f.up) / len;  // height gained per unit of distance
+    if (std::fabs(k) < 1e-12) {
+      optical = d * ground_density(h0, f.alt);
+    } else {
+      double h1 = h0 + k * d;
+      optical = ground_integral(std::min(h0, h1), std::max(h0, h1), f.alt) / std::fabs(k);
+    }
+  }
+  return std::exp(-optical / f.distance);
+}
+
+// POV-Ray's blend over all fogs: each fog of transmittance x (at least its transmit) adds
+// (1 - x) of its colour and passes x of the light behind, of which `filter` is tinted by it.
+void Atmosphere::fog(const Ray& ray, double depth, Rgb& colour, double& transmit) const {
+  if (fogs_.empty()) return;
+  Rgb att{1, 1, 1}, sum;
+  for (const FogLayer& f : fogs_) {
+    double x = fog_transmittance(f, ray, depth);
+    if (x < f.color.t) x = f.color.t;
+    Rgb tint = Rgb{1 - f.color.f, 1 - f.color.f, 1 - f.color.f} + Rgb(f.color) * f.color.f;
+    att = att * tint * x;
+    sum += Rgb(f.color) * (1 - x);
+  }
+  colour = sum + att * colour;
+  transmit *= grey(att);
+}
+
+}  // namespace strale::render

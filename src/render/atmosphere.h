@@ -1,0 +1,54 @@
+// What a ray meets besides objects, as POV-Ray 3.7 draws it: the sky_sphere seen by rays that
+// miss, and fog along every ray (not shadow rays) outside solid objects.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "math/ray.h"
+#include "scene/description.h"
+#include "shading/pigment.h"
+#include "shading/rgb.h"
+
+namespace strale::render {
+
+// The depth POV-Ray gives a ray that hits nothing, for its fog (measured: exp(-2) at distance
+// 1e10).
+constexpr double kMissDepth = 2e10;
+
+struct FogLayer {
+  int type = 1;  // 2: ground fog; anything else constant
+  double distance = 1;
+  scene::Color color;  // with filter and transmit
+  double offset = 0, alt = 0;
+  math::Vec3 up{0, 1, 0};  // unit
+};
+
+class Atmosphere {
+ public:
+  Atmosphere() = default;
+  Atmosphere(const scene::Scene& scene, const shading::PigmentContext& pigments);
+
+  bool has_sky() const { return !sky_.empty(); }
+  bool has_fog() const { return !fogs_.empty(); }
+
+  // The sky along the unit direction dir, over `background` (what shows through the layers);
+  // `see_through` receives the fraction of the background that shows (grey).
+  shading::Rgb sky(const math::Vec3& dir, const shading::Rgb& background,
+                   double& see_through) const;
+
+  // Fogs the colour seen along ray over `depth` (world units; kMissDepth for a miss);
+  // `transmit` is multiplied by what of it still shows (grey).
+  void fog(const math::Ray& ray, double depth, shading::Rgb& colour, double& transmit) const;
+
+  // The fraction of light passing one fog over depth, before its transmit floor (tests).
+  static double fog_transmittance(const FogLayer& f, const math::Ray& ray, double depth);
+
+ private:
+  std::vector<std::unique_ptr<shading::Pigment>> sky_;  // bottom first
+  math::Transform sky_inverse_;
+  shading::Rgb emission_{1, 1, 1};
+  std::vector<FogLayer> fogs_;
+};
+
+}  // namespace strale::render
