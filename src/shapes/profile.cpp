@@ -15,7 +15,7 @@ void set_coeffs(double (&c)[4], double a, double b, double cc, double d, Profile
       c[0] = b, c[1] = cc - b, c[2] = c[3] = 0;
       break;
     case ProfileKind::Quadratic:
-      c[0] = b, c[1] = b - a, c[2] = a - 2 * b + cc, c[3] = 0;
+      c[0] = b, c[1] = 0.5 * (cc - a), c[2] = cc - b - c[1], c[3] = 0;
       break;
     case ProfileKind::Cubic:
       c[0] = b, c[1] = 0.5 * (cc - a), c[2] = a - 2.5 * b + 2 * cc - 0.5 * d;

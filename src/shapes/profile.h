@@ -1,7 +1,8 @@
 // The 2-D spline segments of POV-Ray's prism outlines and lathe profiles. Each segment is a
 // cubic polynomial per coordinate over s in [0, 1]. POV-Ray's spline kinds: linear (point to
-// point), quadratic (from p[i] to p[i+1], leaving p[i] along p[i] - p[i-1]), cubic
-// (Catmull-Rom: p[i-1] and p[i+2] set the slopes), Bezier (four points per segment).
+// point), quadratic (from p[i] to p[i+1], leaving p[i] along (p[i+1] - p[i-1]) / 2, as
+// POV-Ray's trace() measures it), cubic (Catmull-Rom: p[i-1] and p[i+2] set the slopes),
+// Bezier (four points per segment).
 #pragma once
 
 #include <vector>

@@ -168,9 +168,10 @@ TEST(Profile, SplinesInterpolateTheirPoints) {
   for (size_t i = 0; i < quad.size(); ++i) {
     EXPECT_EQ(quad[i].at(0), p[i + 1]);
     EXPECT_NEAR(quad[i].at(1).x, p[i + 2].x, 1e-12);
-    // The slope at a segment's start continues the previous point's direction.
-    Vec2 t = quad[i].tangent(0), want = p[i + 1] - p[i];
-    EXPECT_NEAR(t.x * want.y - t.y * want.x, 0, 1e-12);
+    // The slope at a segment's start is the central difference of its neighbours.
+    Vec2 t = quad[i].tangent(0), want = (p[i + 2] - p[i]) * 0.5;
+    EXPECT_NEAR(t.x, want.x, 1e-12);
+    EXPECT_NEAR(t.y, want.y, 1e-12);
   }
   for (size_t i = 0; i < cub.size(); ++i) {
     EXPECT_EQ(cub[i].at(0), p[i + 1]);
