@@ -127,6 +127,7 @@ class Builder {
       leaf.no_shadow = leaf.no_shadow || ns;
       leaf.no_reflection = leaf.no_reflection || nr;
       leaf.no_image = leaf.no_image || ni;
+      leaf.hollow = leaf.hollow || obj.hollow;  // POV-Ray passes hollow down to CSG children
     });
     if (obj.double_illuminate) warn_once("double_illuminate");
     return s;

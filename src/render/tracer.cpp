@@ -270,8 +270,11 @@ Rgb Tracer::shade(const Ray& ray, const Hit& hit, int level, double weight, Thre
         ++st.refracted;
         Vec3 e = n * spawn_epsilon(p);
         bool through = dot(dir, n) < 0;
-        // Through the surface: into a solid or out of it (total reflection stays on this side).
-        int next_inside = !through ? inside : entering ? inside + 1 : std::max(0, inside - 1);
+        // Through the surface: into a solid or out of it (total reflection stays on this side);
+        // a hollow object's inside is outside for the fog.
+        int next_inside = !through || hit.shape->hollow ? inside
+                          : entering                    ? inside + 1
+                                                        : std::max(0, inside - 1);
         TraceResult tr = trace(Ray{through ? p - e : p + e, dir}, level + 1, w, st,
                                RayKind::Transmitted, next_inside);
         col += tf * tr.color;

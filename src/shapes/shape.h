@@ -112,6 +112,7 @@ class Shape {
   bool no_shadow = false;
   bool no_reflection = false;
   bool no_image = false;
+  bool hollow = false;  // fog goes on inside it (render/tracer.cpp)
 
  protected:
   virtual bool contains(const Vec3& p) const = 0;

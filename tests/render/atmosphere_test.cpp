@@ -119,6 +119,17 @@ TEST(Fog, NoneInsideASolidObjectButInsideAHollowOne) {
   EXPECT_LT(render_linear(scene("hollow"), 4, 4).at(2, 2).r, 0.5);
 }
 
+TEST(Fog, NoneInsideATransparentSolidButAlongAllOfAHollowOne) {
+  // A clear box from z = -4 to z = -1 on the 5-unit rays: solid, only 2 units are fogged.
+  auto scene = [](const char* hollow) {
+    return std::string(kFlat) + "box { <-9, -9, -4>, <9, 9, -1> pigment { rgbt 1 } " + hollow +
+           " }\nfog { distance 4 rgb 0 }\n";
+  };
+  double solid = std::exp(-2.0 / 4), hollow = std::exp(-5.0 / 4);
+  expect_rgb(render_linear(scene(""), 4, 4), 1, 1, solid, solid * 0.5, 0, 1e-5);
+  expect_rgb(render_linear(scene("hollow"), 4, 4), 1, 1, hollow, hollow * 0.5, 0, 1e-5);
+}
+
 TEST(SkySphere, GradientSeenAlongKnownDirections) {
   // gradient y at the unit ray direction: the pixel is dir.y where 0 <= dir.y < 1.
   const int w = 8, h = 8;
