@@ -26,6 +26,7 @@
 #include "shapes/smooth_triangle.h"
 #include "shapes/sor.h"
 #include "shapes/sphere.h"
+#include "shapes/sphere_sweep.h"
 #include "shapes/superellipsoid.h"
 #include "shapes/torus.h"
 #include "shapes/transformed.h"
@@ -379,6 +380,23 @@ class Builder {
   ShapePtr make_shape(const scene::Sor& s, const Transform& w, const shading::Material*,
                       const scene::Interior*) {
     return wrap(std::make_unique<shapes::Sor>(s.points, s.open), w);
+  }
+  ShapePtr make_shape(const scene::SphereSweep& s, const Transform& w, const shading::Material*,
+                      const scene::Interior*) {
+    std::vector<Vec3> centers;
+    std::vector<double> radii;
+    for (const auto& b : s.spheres) {
+      centers.push_back(b.center);
+      radii.push_back(b.radius);
+    }
+    shapes::SweepKind kind = s.spline == scene::SphereSweep::Spline::Cubic
+                                 ? shapes::SweepKind::Cubic
+                             : s.spline == scene::SphereSweep::Spline::BSpline
+                                 ? shapes::SweepKind::BSpline
+                                 : shapes::SweepKind::Linear;
+    auto segs = shapes::sweep_segments(kind, centers, radii);
+    if (segs.empty()) return nullptr;
+    return wrap(std::make_unique<shapes::SphereSweep>(std::move(segs), s.tolerance), w);
   }
   // The heights of a height field: a PNG's grey levels (its bottom row at z = 0), or the
   // function (or pigment's grey) at (x, 1 - z, 0) of the unit square, clipped to [0, 1].

@@ -412,7 +412,8 @@ bool Interpreter::parse_solid_object(const Token& kw, scene::Object& o) {
   }
   // The renderer draws these; the rest are kept in the description and reported.
   static constexpr Kw kDrawn[] = {Kw::k_torus, Kw::k_blob, Kw::k_bicubic_patch, Kw::k_prism,
-                                  Kw::k_superellipsoid, Kw::k_lathe, Kw::k_sor};
+                                  Kw::k_superellipsoid, Kw::k_lathe, Kw::k_sor,
+                                  Kw::k_sphere_sweep};
   if (std::find(std::begin(kDrawn), std::end(kDrawn), kw.kw()) == std::end(kDrawn))
     note_unsupported(kw, "object '" + std::string(keyword_name(kw.kw())) + "'");
   return true;
