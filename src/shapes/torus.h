@@ -15,7 +15,7 @@ class Torus final : public Shape {
   bool intersect(const Ray& ray, double tmin, double tmax, Hit& hit) const override;
   void intersect_all(const Ray& ray, double tmin, std::vector<Hit>& out) const override;
   BBox bounds() const override;
-  // u around the y axis (from +x towards -z, as POV-Ray 3.7), v around the tube.
+  // POV-Ray 3.7's: u around the y axis from +x towards +z, v around the tube (0.5 outside).
   Vec2 surface_uv(const Vec3& local, const Vec3& world, const Hit& hit) const override;
   // Outward unit normal at a point of the surface.
   Vec3 normal_at(const Vec3& p) const;
