@@ -64,6 +64,9 @@ class Builder {
 
   const shading::Material* material(const scene::Texture* tex, const scene::Interior* interior,
                                     const Transform& world) {
+    // Layered and patterned textures: one plain texture stands in (the SDL warned).
+    const std::shared_ptr<const scene::Texture> drawn = drawn_texture(tex);
+    tex = drawn.get();
     auto m = std::make_unique<shading::Material>();
     Transform tex_to_world = tex ? tex->transform.then(world) : world;
     try {

@@ -261,4 +261,37 @@ MeshInput sweep_input(const scene::Sweep& s, const Transform& world,
   return in;
 }
 
+std::shared_ptr<const scene::Texture> drawn_texture(const scene::Texture* tex) {
+  if (!tex) return nullptr;
+  const scene::Texture* inner = nullptr;
+  if (!tex->layers.empty()) {
+    inner = tex->layers.front().get();
+  } else if (tex->pattern) {
+    for (const auto& e : tex->entries)
+      if (e) {
+        inner = e.get();
+        break;
+      }
+    if (!inner)
+      for (const auto& e : tex->texture_map)
+        if (e.texture) {
+          inner = e.texture.get();
+          break;
+        }
+    if (!inner) {  // nothing to select: the texture's own (default) parts
+      auto plain = std::make_shared<scene::Texture>(*tex);
+      plain->pattern = nullptr;
+      plain->entries.clear();
+      plain->texture_map.clear();
+      return plain;
+    }
+  } else {
+    return std::shared_ptr<const scene::Texture>(std::shared_ptr<const scene::Texture>(), tex);
+  }
+  auto resolved = drawn_texture(inner);
+  auto placed = std::make_shared<scene::Texture>(*resolved);
+  placed->transform = resolved->transform.then(tex->transform);
+  return placed;
+}
+
 }  // namespace strale::render

@@ -4,6 +4,7 @@
 // message starts with the object's source location.
 #pragma once
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -31,6 +32,11 @@ shapes::MeshInput subdivision_input(const scene::SubdivisionSurface& surface,
 // watertight one is a solid (inside by ray parity, as mesh's inside_vector).
 shapes::MeshInput sweep_input(const scene::Sweep& sweep, const math::Transform& world,
                               const scene::SourceLocation& where);
+
+// The plain texture the renderer draws for tex: itself when plain; the bottom layer of a layered
+// texture, the first texture a patterned one selects (the SDL warned that these are not drawn
+// yet), with the enclosing placements composed into its transform. Null for null.
+std::shared_ptr<const scene::Texture> drawn_texture(const scene::Texture* tex);
 
 // Levels above this are refused (each level multiplies the triangle count by four).
 inline constexpr int kMaxSubdivisionLevels = 8;

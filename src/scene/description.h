@@ -335,6 +335,7 @@ struct Camera {
   double angle = 0;  // horizontal field of view in degrees when given; 0 when not
   int cylinder_type = 0;
   std::shared_ptr<const MeshCamera> mesh;  // for CameraKind::Mesh
+  NormalPtr normal;  // camera { normal { } }: perturbs the primary rays (not drawn yet)
   SourceLocation where;
 };
 

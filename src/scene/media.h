@@ -40,6 +40,9 @@ enum class ScatteringType {
   Henyey_Greenstein = 5
 };
 
+// media { } with POV-Ray 3.7's defaults (reference manual, "Media": method 3, intervals 1,
+// samples 1,1, confidence 0.9, variance 1/128, ratio 0.9, jitter 0, aa_level 3,
+// aa_threshold 0.1, no absorption, emission or scattering, collect on).
 struct Media {
   int method = 3;
   int intervals = 1;
@@ -51,8 +54,11 @@ struct Media {
   Color absorption{0, 0, 0}, emission{0, 0, 0};
   ScatteringType scattering = ScatteringType::None;
   Color scattering_color{0, 0, 0};
-  double eccentricity = 0, extinction = 1;
-  std::vector<DensityPtr> density;  // multiplied together; empty: a constant 1
+  double eccentricity = 0, extinction = 1;  // eccentricity: Henyey-Greenstein only
+  bool collect = true;                      // collect off: no light from the media's scattering
+  std::vector<DensityPtr> density;          // multiplied together; empty: a constant 1
+  // Every transform written in the media, in order. As in POV-Ray, a transform moves the
+  // densities written before it; those already carry it in their own Pattern::transform.
   Transform transform;
   SourceLocation where;
 };

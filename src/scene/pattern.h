@@ -141,6 +141,8 @@ struct PatternParams {
   double offset = 0;                  // crackle
   bool solid = false;                 // crackle
   double control0 = 1, control1 = 1;  // quilted
+  double facets_coords = 0;           // facets coords (0: not given, facets size is used)
+  double facets_size = 0.1;           // facets size
   int arms = 0;                       // spiral1, spiral2 (number of arms)
   int tiling_type = 1;                // tiling
   int pavement_sides = 3, pavement_tiles = 1, pavement_pattern = 1;

@@ -5,6 +5,7 @@ add_library(strale_sdl STATIC
   camera.cpp
   curve_objects.cpp
   debug_wrap.cpp
+  density.cpp
   directives.cpp
   expression.cpp
   file_io.cpp
@@ -14,10 +15,13 @@ add_library(strale_sdl STATIC
   functions.cpp
   keywords.cpp
   lexer.cpp
+  media.cpp
   light.cpp
   mesh_objects.cpp
+  normal.cpp
   objects.cpp
   parse.cpp
+  pattern_grammar.cpp
   photons.cpp
   pigment.cpp
   settings.cpp

@@ -197,11 +197,10 @@ std::shared_ptr<const CameraState> Interpreter::parse_camera(const Token& kw) {
       case Kw::k_variance:
         parse_float();
         break;
-      case Kw::k_normal: {
-        expect_lbrace("normal");
-        skip_block(t, "camera normal");
+      case Kw::k_normal:
+        c.normal = parse_normal(t);
+        note_unsupported(t, "camera normal");
         break;
-      }
       default:
         fail(t, "expected a camera item, found " + describe(t));
     }

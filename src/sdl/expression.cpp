@@ -8,6 +8,7 @@
 #include "sdl/function_compiler.h"
 #include "sdl/functions.h"
 #include "sdl/interpreter.h"
+#include "sdl/pattern_grammar.h"
 #include "sdl/splines.h"
 #include "sdl/vector_functions.h"
 
@@ -529,16 +530,8 @@ Value Interpreter::parse_rvalue() {
         return Value::of(ValueType::Pigment, parse_pigment(t));
       case Kw::k_finish:
         return Value::of(ValueType::Finish, parse_finish(t));
-      case Kw::k_texture: {
-        auto tex = parse_texture(t);
-        // Further texture { } blocks make a layered texture: recorded, the first one is used.
-        while (peek_raw().is(Kw::k_texture)) {
-          Token layer = next();
-          note_unsupported(layer, "layered textures (only the first layer is used)");
-          parse_texture(layer);
-        }
-        return Value::of(ValueType::Texture, tex);
-      }
+      case Kw::k_texture:  // further texture { } blocks make a layered texture
+        return Value::of(ValueType::Texture, parse_texture_layers(*this, t));
       case Kw::k_interior:
         return Value::of(ValueType::Interior, parse_interior(t));
       case Kw::k_camera:
@@ -559,15 +552,28 @@ Value Interpreter::parse_rvalue() {
       case Kw::k_spline:
         return parse_spline(*this, t);
       // Textures and media: normals, densities and the maps.
-      case Kw::k_normal:
-      case Kw::k_media:
+      case Kw::k_normal: {
+        Value v = Value::of(ValueType::Normal, parse_normal(t));
+        note_unsupported(t, "normal");
+        return v;
+      }
+      case Kw::k_media: {
+        Value v = Value::of(ValueType::Media, parse_media(t));
+        note_unsupported(t, "media");
+        return v;
+      }
       case Kw::k_density:
+        return Value::of(ValueType::Density, parse_density(t));
       case Kw::k_pigment_map:
+        return Value::of(ValueType::PigmentMap, parse_pigment_map_value(*this, t));
       case Kw::k_normal_map:
-      case Kw::k_texture_map:
+        return Value::of(ValueType::NormalMap, parse_normal_map_value(*this, t));
       case Kw::k_slope_map:
+        return Value::of(ValueType::SlopeMap, parse_normal_map_value(*this, t));
+      case Kw::k_texture_map:
+        return Value::of(ValueType::TextureMap, parse_texture_map_value(*this, t));
       case Kw::k_density_map:
-        return parse_opaque(t);
+        return Value::of(ValueType::DensityMap, parse_density_map_value(*this, t));
       // The atmosphere.
       case Kw::k_fog:
         return Value::of(ValueType::Fog, parse_fog(t));

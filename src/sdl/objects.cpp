@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "sdl/interpreter.h"
+#include "sdl/pattern_grammar.h"
 #include "sdl/photons.h"
 #include "sdl/statistics.h"
 
@@ -129,6 +130,54 @@ std::shared_ptr<scene::Texture> Interpreter::own_texture(scene::Object& o) {
   return t;
 }
 
+namespace {
+
+// pigment, normal or finish written on an object: they change its texture (the top layer of a
+// layered one) or start one from the default texture. POV-Ray refuses them over a patterned
+// texture. The new part is placed where it is written, as a texture { } is.
+void surface_item(Interpreter& in, scene::Object& o, const Token& t) {
+  if (o.texture && is_patterned(*o.texture))
+    in.fail(t, "cannot put a " + std::string(keyword_name(t.kw())) +
+                   " over a patterned texture (write it in the textures the pattern selects)");
+  scene::TexturePtr layered;  // the layered texture whose top layer changes
+  scene::Transform layer_transform;
+  if (o.texture && !o.texture->layers.empty()) {
+    layered = o.texture;
+    layer_transform = layered->layers.back()->transform;
+    auto top = std::make_shared<scene::Texture>(*layered->layers.back());
+    top->transform = layer_transform.then(layered->transform);
+    o.texture = top;
+  }
+  bool fresh = !o.texture;
+  auto tex = in.own_texture(o);
+  // Pattern space -> texture space for a part written now, in the object's current space.
+  auto placed = [&](const auto& part) {
+    using Part = std::decay_t<decltype(*part)>;
+    if (fresh) return std::shared_ptr<const Part>(part);
+    auto q = std::make_shared<Part>(*part);
+    q->transform = q->transform.then(o.transform.inverse()).then(tex->transform.inverse());
+    return std::shared_ptr<const Part>(q);
+  };
+  if (t.is(Kw::k_pigment)) {
+    tex->pigment = placed(in.parse_pigment(t));
+  } else if (t.is(Kw::k_normal)) {
+    tex->normal = placed(in.parse_normal(t));
+    in.note_unsupported(t, "object normal");
+  } else {
+    tex->finish = in.parse_finish(t);
+  }
+  o.texture = tex;
+  if (layered) {
+    auto top = std::make_shared<scene::Texture>(*tex);
+    top->transform = layer_transform;
+    auto again = std::make_shared<scene::Texture>(*layered);
+    again->layers.back() = top;
+    o.texture = again;
+  }
+}
+
+}  // namespace
+
 void Interpreter::parse_object_mods(scene::Object& o, const Token& kw) {
   for (;;) {
     Token t = next();
@@ -143,30 +192,22 @@ void Interpreter::parse_object_mods(scene::Object& o, const Token& kw) {
       fail(t, "expected an object modifier, found " + describe(t));
     }
     switch (t.kw()) {
-      case Kw::k_pigment: {
-        bool fresh = !o.texture;
-        auto tex = own_texture(o);
-        auto p = parse_pigment(t);
-        if (!fresh) {
-          auto q = std::make_shared<scene::Pigment>(*p);
-          q->transform = q->transform.then(o.transform.inverse()).then(tex->transform.inverse());
-          p = q;
-        }
-        tex->pigment = p;
-        o.texture = tex;
+      case Kw::k_pigment:
+      case Kw::k_normal:
+      case Kw::k_finish:
+        surface_item(*this, o, t);
         break;
-      }
-      case Kw::k_finish: {
-        auto tex = own_texture(o);
-        tex->finish = parse_finish(t);
-        o.texture = tex;
-        break;
-      }
       case Kw::k_texture: {
-        if (o.texture) note_unsupported(t, "layered textures (only the last texture is used)");
         auto tex = std::make_shared<scene::Texture>(*parse_texture(t));
         tex->transform = tex->transform.then(o.transform.inverse());
-        o.texture = tex;
+        o.texture = layer_textures(*this, t, o.texture, tex);  // texture { } texture { }: layers
+        break;
+      }
+      case Kw::k_interior_texture: {
+        auto tex = std::make_shared<scene::Texture>(*parse_texture(t));
+        tex->transform = tex->transform.then(o.transform.inverse());
+        o.interior_texture = layer_textures(*this, t, o.interior_texture, tex);
+        note_unsupported(t, "object interior_texture");
         break;
       }
       case Kw::k_interior:
@@ -180,12 +221,6 @@ void Interpreter::parse_object_mods(scene::Object& o, const Token& kw) {
           o.texture = tex;
         }
         if (m->interior) o.interior = m->interior;
-        break;
-      }
-      case Kw::k_normal:
-      case Kw::k_interior_texture: {  // textures
-        expect_lbrace(std::string(keyword_name(t.kw())).c_str());
-        skip_block(t, "object " + std::string(keyword_name(t.kw())));
         break;
       }
       // Photons and radiosity.

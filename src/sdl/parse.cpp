@@ -42,11 +42,10 @@ void Interpreter::parse_top_level(const Token& t) {
         expect_rbrace(t);
         return;
       }
-      case Kw::k_media: {  // atmospheric media
-        expect_lbrace("media");
-        skip_block(t, "media");
+      case Kw::k_media:  // atmospheric media
+        scene_.media.push_back(parse_media(t));
+        note_unsupported(t, "media");
         return;
-      }
       // The atmosphere: every fog and rainbow is kept, the last sky_sphere replaces the others.
       case Kw::k_fog: {
         auto f = parse_fog(t);

@@ -115,8 +115,17 @@ void parse_component_mods(Interpreter& in, const Token& kw, scene::BlobComponent
       tex->transform = tex->transform.then(tmp.transform.inverse());
       tmp.texture = tex;
     } else if (t.is(Kw::k_normal)) {
-      in.expect_lbrace("normal");
-      in.skip_block(t, "blob component normal");
+      bool fresh = !tmp.texture;
+      auto tex = in.own_texture(tmp);
+      auto n = in.parse_normal(t);
+      if (!fresh) {
+        auto q = std::make_shared<scene::Normal>(*n);
+        q->transform = q->transform.then(tmp.transform.inverse()).then(tex->transform.inverse());
+        n = q;
+      }
+      tex->normal = n;  // kept on the component's texture, as its pigment is
+      tmp.texture = tex;
+      in.note_unsupported(t, "blob component normal");
       c.normal_given = true;
     } else {
       in.fail(t,

@@ -1,80 +1,287 @@
-// finish, texture, interior and material blocks (pigment { } is in pigment.cpp).
-#include "sdl/interpreter.h"
+// finish, texture, interior and material blocks (pigment { } is in pigment.cpp, normal { } in
+// normal.cpp): plain, patterned (checker T1 T2, texture_map, material_map, tiles) and layered
+// textures, finish irid and subsurface, interior media.
+#include "sdl/pattern_grammar.h"
 
 namespace strale::sdl {
 
 namespace {
 
-bool is_unsupported_pattern(Kw k) {
-  switch (k) {
-    case Kw::k_agate:
-    case Kw::k_average:
-    case Kw::k_boxed:
-    case Kw::k_bozo:
-    case Kw::k_brick:
-    case Kw::k_bumps:
-    case Kw::k_cells:
-    case Kw::k_crackle:
-    case Kw::k_cylindrical:
-    case Kw::k_density_file:
-    case Kw::k_dents:
-    case Kw::k_facets:
-    case Kw::k_function:
-    case Kw::k_gradient:
-    case Kw::k_granite:
-    case Kw::k_hexagon:
-    case Kw::k_image_pattern:
-    case Kw::k_julia:
-    case Kw::k_leopard:
-    case Kw::k_magnet:
-    case Kw::k_mandel:
-    case Kw::k_marble:
-    case Kw::k_object:
-    case Kw::k_onion:
-    case Kw::k_pavement:
-    case Kw::k_pigment_pattern:
-    case Kw::k_planar:
-    case Kw::k_quilted:
-    case Kw::k_radial:
-    case Kw::k_ripples:
-    case Kw::k_slope:
-    case Kw::k_spherical:
-    case Kw::k_spiral1:
-    case Kw::k_spiral2:
-    case Kw::k_spotted:
-    case Kw::k_square:
-    case Kw::k_tiling:
-    case Kw::k_triangular:
-    case Kw::k_waves:
-    case Kw::k_wood:
-    case Kw::k_wrinkles:
-    case Kw::k_cubic:
-      return true;
-    default:
-      return false;
+// irid { amount [thickness t] [turbulence u] }
+scene::Finish::Irid parse_irid(Interpreter& in, const Token& kw) {
+  in.expect_lbrace("irid");
+  scene::Finish::Irid irid;
+  irid.amount = in.parse_float();
+  for (;;) {
+    Token t = in.next();
+    if (t.is(Sym::RBrace)) break;
+    if (t.kind == Tok::End) in.fail_unclosed(kw);
+    if (t.is(Sym::Comma)) continue;
+    if (t.is(Kw::k_thickness))
+      irid.thickness = in.parse_float();
+    else if (t.is(Kw::k_turbulence))
+      irid.turbulence = in.parse_float();
+    else
+      in.fail(t, "expected thickness, turbulence or '}' in irid { }, found " + in.describe(t));
+  }
+  return irid;
+}
+
+// finish { subsurface { translucency colour } }
+scene::Color parse_finish_subsurface(Interpreter& in, const Token& kw) {
+  in.expect_lbrace("subsurface");
+  scene::Color c{0, 0, 0};
+  for (;;) {
+    Token t = in.next();
+    if (t.is(Sym::RBrace)) break;
+    if (t.kind == Tok::End) in.fail_unclosed(kw);
+    if (!t.is(Kw::k_translucency))
+      in.fail(t, "expected translucency or '}' in subsurface { }, found " + in.describe(t));
+    scene::Color v = in.parse_color();
+    c = {v.r, v.g, v.b};
+  }
+  return c;
+}
+
+// The texture moved by tr, as POV-Ray moves every part of it: the pigment and normal of a plain
+// texture, the pattern and every entry of a patterned one, each layer of a layered one.
+scene::TexturePtr transformed(const scene::TexturePtr& tex, const scene::Transform& tr) {
+  if (!tex) return tex;
+  auto t = std::make_shared<scene::Texture>(*tex);
+  if (t->pigment) {
+    auto p = std::make_shared<scene::Pigment>(*t->pigment);
+    p->transform = p->transform.then(tr);
+    t->pigment = p;
+  }
+  if (t->normal) {
+    auto n = std::make_shared<scene::Normal>(*t->normal);
+    n->transform = n->transform.then(tr);
+    t->normal = n;
+  }
+  if (t->pattern) {
+    auto q = std::make_shared<scene::Pattern>(*t->pattern);
+    q->transform = q->transform.then(tr);
+    t->pattern = q;
+  }
+  for (auto& e : t->entries) e = transformed(e, tr);
+  for (auto& e : t->texture_map) e.texture = transformed(e.texture, tr);
+  for (auto& l : t->layers) l = transformed(l, tr);
+  return t;
+}
+
+// The texture grammar: texture { } and the brace-less bodies of texture_map entries.
+class TextureParser : public PatternEntries {
+ public:
+  explicit TextureParser(Interpreter& in) : in_(in), grammar_(in, include_finder(in)) {}
+
+  void body(const Token& open, std::shared_ptr<scene::Texture>& tex, Sym close);
+  void texture_map(const Token& open, scene::Texture& tex);
+
+  void clear() override { current_->entries.clear(); }
+  void list(scene::PatternKind, int count) override;
+
+ private:
+  scene::Pattern& pattern_of_texture(scene::Texture& tex);
+  void tiles(const Token& kw, scene::Texture& tex);
+  void material_map(const Token& kw, scene::Texture& tex);
+
+  Interpreter& in_;
+  PatternGrammar grammar_;
+  scene::Texture* current_ = nullptr;
+  std::shared_ptr<scene::Pattern> pattern_;  // the pattern of current_, while it is read
+};
+
+// The texture's pattern, made editable (a texture identifier's is shared).
+scene::Pattern& TextureParser::pattern_of_texture(scene::Texture& tex) {
+  if (!pattern_) {
+    pattern_ = tex.pattern ? std::make_shared<scene::Pattern>(*tex.pattern)
+                           : std::make_shared<scene::Pattern>();
+    if (!tex.pattern) pattern_->where = tex.where;
+    tex.pattern = pattern_;
+  }
+  return *pattern_;
+}
+
+void TextureParser::body(const Token& open, std::shared_ptr<scene::Texture>& tex, Sym close) {
+  scene::Texture* outer = current_;
+  auto outer_pattern = std::move(pattern_);
+  pattern_.reset();
+  current_ = tex.get();
+  take_value(in_, ValueType::Texture, *tex);
+  // POV-Ray takes pigment, normal and finish identifiers next, before the texture's blocks
+  // (texture { Jade Shiny }, textures.inc's Jade being a pigment).
+  for (;;) {
+    Token id = in_.peek();
+    Value* v = id.kind == Tok::Ident ? in_.lookup(id.index) : nullptr;
+    if (v && v->type == ValueType::Pigment)
+      tex->pigment = v->get<scene::Pigment>();
+    else if (v && v->type == ValueType::Finish)
+      tex->finish = v->get<scene::Finish>();
+    else if (v && v->type == ValueType::Normal)
+      tex->normal = v->get<scene::Normal>();
+    else
+      break;
+    in_.next();
+  }
+  tex->where = in_.where(open);
+  bool uv_mapping = false;  // texture { uv_mapping ... }: its pigment is uv-mapped
+  for (;;) {
+    Token t = in_.next();
+    if (t.is(close)) break;
+    if (t.kind == Tok::End) in_.fail_unclosed(open);
+    scene::Transform tr;
+    if (in_.try_transform(t, tr)) {
+      // A transform inside texture { } moves the parts given so far.
+      tex = std::const_pointer_cast<scene::Texture>(transformed(tex, tr));
+      current_ = tex.get();
+      if (pattern_) pattern_ = std::const_pointer_cast<scene::Pattern>(tex->pattern);
+      continue;
+    }
+    bool patterned = tex->pattern != nullptr;
+    if (t.kind == Tok::Keyword) {
+      switch (t.kw()) {
+        case Kw::k_pigment:
+        case Kw::k_normal:
+        case Kw::k_finish:
+          if (patterned)
+            in_.fail(t, "a patterned texture takes no " + std::string(keyword_name(t.kw())) +
+                            " (write it in the textures it selects)");
+          if (t.is(Kw::k_pigment)) {
+            tex->pigment = in_.parse_pigment(t);
+          } else if (t.is(Kw::k_finish)) {
+            tex->finish = in_.parse_finish(t);
+          } else {
+            tex->normal = in_.parse_normal(t);
+            in_.note_unsupported(t, "normal");
+          }
+          continue;
+        case Kw::k_uv_mapping:
+          uv_mapping = true;
+          if (patterned) pattern_of_texture(*tex).uv_mapping = true;
+          continue;
+        case Kw::k_tiles:
+          in_.note_unsupported(t, "texture pattern 'tiles'");
+          tiles(t, *tex);
+          continue;
+        case Kw::k_material_map:
+          in_.note_unsupported(t, "texture pattern 'material_map'");
+          material_map(t, *tex);
+          continue;
+        case Kw::k_texture_map:
+          if (!patterned) break;
+          texture_map(t, *tex);
+          continue;
+        case Kw::k_image_map:
+          in_.fail(t,
+                   "image_map can only be used in a pigment (write material_map for a "
+                   "texture chosen by an image)");
+        default:
+          break;
+      }
+    }
+    // A texture pattern: checker texture { } texture { }, gradient x texture_map { }, ...
+    scene::Pattern fresh;
+    fresh.where = in_.where(t);
+    if (grammar_.pattern(t, patterned ? pattern_of_texture(*tex) : fresh, *this)) {
+      if (!patterned) {
+        pattern_ = std::make_shared<scene::Pattern>(fresh);
+        tex->pattern = pattern_;
+      }
+      in_.note_unsupported(
+          t, "texture pattern '" +
+                 (t.kind == Tok::Keyword ? std::string(keyword_name(t.kw())) : in_.ident_name(t)) +
+                 "'");
+      continue;
+    }
+    if (patterned && grammar_.modifier(t, pattern_of_texture(*tex))) continue;
+    in_.fail(t, "expected pigment, finish, normal or a transformation in texture { }, found " +
+                    in_.describe(t));
+  }
+  if (uv_mapping && tex->pigment && !tex->pigment->uv_mapping) {
+    auto p = std::make_shared<scene::Pigment>(*tex->pigment);
+    p->uv_mapping = true;
+    tex->pigment = p;
+  }
+  current_ = outer;
+  pattern_ = std::move(outer_pattern);
+}
+
+// Up to `count` texture { } blocks, commas optional; missing ones stay null.
+void TextureParser::list(scene::PatternKind, int count) {
+  scene::Texture& tex = *current_;
+  tex.entries.assign(count, nullptr);
+  for (int i = 0; i < count; ++i) {
+    if (i > 0) in_.accept(Sym::Comma);
+    Token e = in_.peek();
+    if (!e.is(Kw::k_texture)) break;
+    in_.next();
+    tex.entries[i] = in_.parse_texture(e);
   }
 }
 
-template <class T>
-bool take_identifier(Interpreter& in, ValueType type, std::shared_ptr<T>& target) {
-  Token t = in.peek();
-  if (t.kind != Tok::Ident) return false;
-  Value* v = in.lookup(t.index);
-  if (!v) return false;
-  if (v->type == ValueType::Array) {
-    // An element of the wanted type: the indices are read (a wrong type is an error then).
-    in.next();
-    Value* e = in.index_array(v, t, false);
-    if (e->type != type)
-      in.fail(t, "element of '" + in.ident_name(t) + "' is a " + value_type_name(e->type) +
-                     ", not a " + value_type_name(type));
-    *target = *e->get<T>();
-    return true;
+// tiles { texture { } ... tile2 texture { } ... }: POV-Ray's checker of (layered) textures.
+void TextureParser::tiles(const Token& kw, scene::Texture& tex) {
+  in_.expect_lbrace("tiles");
+  scene::Pattern& q = pattern_of_texture(tex);
+  q.pattern = scene::PatternKind::Checker;
+  tex.entries.assign(2, nullptr);
+  int side = 0;
+  for (;;) {
+    Token t = in_.next();
+    if (t.is(Sym::RBrace)) break;
+    if (t.kind == Tok::End) in_.fail_unclosed(kw);
+    if (t.is(Kw::k_tile2) && side == 0) {
+      side = 1;
+      continue;
+    }
+    if (!t.is(Kw::k_texture))
+      in_.fail(t, std::string("expected texture") + (side == 0 ? ", tile2" : "") +
+                      " or '}' in tiles { }, found " + in_.describe(t));
+    in_.unget();
+    Token first = in_.next();
+    if (tex.entries[side]) in_.fail(first, "tiles: one (layered) texture per tile");
+    tex.entries[side] = parse_texture_layers(in_, first);
   }
-  if (v->type != type) return false;
-  in.next();
-  *target = *v->get<T>();
-  return true;
+  if (side == 0) in_.fail(kw, "tiles needs tile2 and its texture");
+}
+
+// material_map { [type] "file" [modifiers] texture { } ... }: the image's index picks a texture.
+void TextureParser::material_map(const Token& kw, scene::Texture& tex) {
+  scene::Pattern& q = pattern_of_texture(tex);
+  q.pattern = scene::PatternKind::ImageMap;
+  tex.entries.clear();
+  q.image = grammar_.image(
+      kw,
+      [&](const Token& k) {
+        if (!k.is(Kw::k_texture)) return false;
+        tex.entries.push_back(in_.parse_texture(k));
+        return true;
+      },
+      "map_type, interpolate, once, texture");
+  if (tex.entries.empty()) in_.fail(kw, "material_map needs at least one texture");
+}
+
+// texture_map { [value texture body] ... } or { TextureMapIdentifier ... }.
+void TextureParser::texture_map(const Token& open, scene::Texture& tex) {
+  in_.expect_lbrace("texture_map");
+  tex.texture_map.clear();
+  if (const Value* m = take_map_identifier(in_, ValueType::TextureMap))
+    tex.texture_map = m->get<scene::Texture>()->texture_map;
+  for (;;) {
+    Token t = in_.next();
+    if (t.is(Sym::RBrace)) break;
+    if (t.kind == Tok::End) in_.fail_unclosed(open);
+    if (!t.is(Sym::LBracket))
+      in_.fail(t, "expected '[' to start a texture map entry, found " + in_.describe(t));
+    scene::TextureMapEntry e;
+    e.value = in_.starts_float(in_.peek()) ? in_.parse_float() : 1.0;
+    in_.accept(Sym::Comma);
+    auto entry = in_.default_texture_ ? std::make_shared<scene::Texture>(*in_.default_texture_)
+                                      : std::make_shared<scene::Texture>();
+    body(t, entry, Sym::RBracket);
+    e.texture = entry;
+    tex.texture_map.push_back(e);
+  }
 }
 
 }  // namespace
@@ -94,7 +301,7 @@ std::shared_ptr<const scene::Finish> Interpreter::parse_finish(const Token& kw) 
   expect_lbrace("finish");
   NestGuard guard(*this, kw);
   auto f = std::make_shared<scene::Finish>();
-  take_identifier(*this, ValueType::Finish, f);
+  take_value(*this, ValueType::Finish, *f);
   f->where = where(kw);
   auto rgb = [](const scene::Color& c) { return scene::Color{c.r, c.g, c.b}; };
   for (;;) {
@@ -112,7 +319,7 @@ std::shared_ptr<const scene::Finish> Interpreter::parse_finish(const Token& kw) 
       case Kw::k_diffuse:
         f->diffuse = parse_float();
         if (accept(Sym::Comma)) {  // 3.7's backside diffuse: parsed, not rendered yet
-          parse_float();
+          f->diffuse_back = parse_float();
           note_unsupported(t, "finish 'diffuse' backside amount");
         }
         break;
@@ -180,12 +387,13 @@ std::shared_ptr<const scene::Finish> Interpreter::parse_finish(const Token& kw) 
         break;
       }
       case Kw::k_irid:
-      case Kw::k_subsurface: {
-        Token open = next();
-        if (!open.is(Sym::LBrace)) fail(open, "expected '{'");
-        skip_block(t, "finish '" + std::string(keyword_name(t.kw())) + "'");
+        f->irid = parse_irid(*this, t);
+        note_unsupported(t, "finish 'irid'");
         break;
-      }
+      case Kw::k_subsurface:
+        f->subsurface_translucency = parse_finish_subsurface(*this, t);
+        note_unsupported(t, "finish 'subsurface'");
+        break;
       case Kw::k_ior:
       case Kw::k_caustics:
       case Kw::k_refraction:
@@ -201,90 +409,59 @@ std::shared_ptr<const scene::Finish> Interpreter::parse_finish(const Token& kw) 
 }
 
 scene::TexturePtr Interpreter::parse_texture(const Token& kw) {
-  expect_lbrace("texture");
+  expect_lbrace(std::string(keyword_name(kw.kw())).c_str());
   NestGuard guard(*this, kw);
   auto tex = default_texture_ ? std::make_shared<scene::Texture>(*default_texture_)
                               : std::make_shared<scene::Texture>();
-  take_identifier(*this, ValueType::Texture, tex);
-  // POV-Ray takes pigment, normal and finish identifiers next, before the texture's blocks
-  // (texture { Jade Shiny }, textures.inc's Jade being a pigment).
-  for (;;) {
-    Token id = peek();
-    Value* v = id.kind == Tok::Ident ? lookup(id.index) : nullptr;
-    if (v && v->type == ValueType::Pigment) {
-      tex->pigment = v->get<scene::Pigment>();
-    } else if (v && v->type == ValueType::Finish) {
-      tex->finish = v->get<scene::Finish>();
-    } else if (!(v && v->type == ValueType::Opaque && v->str() == "normal")) {
-      break;  // a normal identifier is not kept yet, as normal { } is not
+  TextureParser parser(*this);
+  parser.body(kw, tex, Sym::RBrace);
+  return tex;
+}
+
+scene::TexturePtr parse_texture_map_value(Interpreter& in, const Token& kw) {
+  auto tex = std::make_shared<scene::Texture>();
+  tex->where = in.where(kw);
+  TextureParser parser(in);
+  parser.texture_map(kw, *tex);
+  return tex;
+}
+
+scene::TexturePtr layer_textures(Interpreter& in, const Token& at, const scene::TexturePtr& base,
+                                 const scene::TexturePtr& top) {
+  if (!base) return top;
+  if (is_patterned(*top)) in.fail(at, "cannot layer a patterned texture over another texture");
+  auto layered = std::make_shared<scene::Texture>();
+  if (base->layers.empty()) {
+    if (is_patterned(*base)) in.fail(at, "cannot layer a texture over a patterned texture");
+    layered->layers.push_back(base);
+  } else {
+    for (const auto& l : base->layers) {  // flattened: each layer carries base's placement
+      auto moved = std::make_shared<scene::Texture>(*l);
+      moved->transform = moved->transform.then(base->transform);
+      layered->layers.push_back(moved);
     }
-    next();
   }
-  tex->where = where(kw);
-  bool uv_mapping = false;  // texture { uv_mapping ... }: its pigment is uv-mapped
-  auto finish_texture = [&] {
-    if (uv_mapping && tex->pigment && !tex->pigment->uv_mapping) {
-      auto p = std::make_shared<scene::Pigment>(*tex->pigment);
-      p->uv_mapping = true;
-      tex->pigment = p;
-    }
-    return tex;
-  };
-  for (;;) {
-    Token t = next();
-    if (t.is(Sym::RBrace)) break;
-    if (t.kind == Tok::End) fail_unclosed(kw);
-    scene::Transform tr;
-    if (try_transform(t, tr)) {
-      // A transform inside texture { } moves the patterns given so far.
-      if (tex->pigment) {
-        auto p = std::make_shared<scene::Pigment>(*tex->pigment);
-        p->transform = p->transform.then(tr);
-        tex->pigment = p;
-      }
-      continue;
-    }
-    if (t.kind == Tok::Keyword) {
-      switch (t.kw()) {
-        case Kw::k_pigment:
-          tex->pigment = parse_pigment(t);
-          continue;
-        case Kw::k_finish:
-          tex->finish = parse_finish(t);
-          continue;
-        case Kw::k_normal: {
-          expect_lbrace("normal");
-          skip_block(t, "normal");
-          continue;
-        }
-        case Kw::k_uv_mapping:
-          uv_mapping = true;
-          continue;
-        case Kw::k_checker:
-        case Kw::k_tiles:
-        case Kw::k_material_map:
-        case Kw::k_texture_map:
-        case Kw::k_image_map:
-          skip_block(kw, "texture pattern '" + std::string(keyword_name(t.kw())) + "'");
-          return finish_texture();
-        default:
-          if (is_unsupported_pattern(t.kw())) {
-            skip_block(kw, "texture pattern '" + std::string(keyword_name(t.kw())) + "'");
-            return finish_texture();
-          }
-      }
-    }
-    fail(t, "expected pigment, finish, normal or a transformation in texture { }, found " +
-                describe(t));
+  layered->layers.push_back(top);
+  layered->where = base->where;
+  in.note_unsupported(at, "layered textures (only the bottom layer is drawn)");
+  return layered;
+}
+
+scene::TexturePtr parse_texture_layers(Interpreter& in, const Token& first) {
+  scene::TexturePtr tex = in.parse_texture(first);
+  // Looked at raw: a directive after the last texture must not run before the caller's end.
+  while (in.peek_raw().is(Kw::k_texture)) {
+    Token layer = in.next();
+    tex = layer_textures(in, layer, tex, in.parse_texture(layer));
   }
-  return finish_texture();
+  return tex;
 }
 
 std::shared_ptr<const scene::Interior> Interpreter::parse_interior(const Token& kw) {
   expect_lbrace("interior");
   NestGuard guard(*this, kw);
   auto in = std::make_shared<scene::Interior>();
-  take_identifier(*this, ValueType::Interior, in);
+  take_value(*this, ValueType::Interior, *in);
   for (;;) {
     Token t = next();
     if (t.is(Sym::RBrace)) break;
@@ -313,11 +490,10 @@ std::shared_ptr<const scene::Interior> Interpreter::parse_interior(const Token& 
       case Kw::k_fade_colour:
         in->fade_color = parse_color();
         break;
-      case Kw::k_media: {
-        expect_lbrace("media");
-        skip_block(t, "media");
+      case Kw::k_media:
+        in->media.push_back(parse_media(t));
+        note_unsupported(t, "media");
         break;
-      }
       default:
         fail(t, "expected an interior item, found " + describe(t));
     }
@@ -329,25 +505,18 @@ std::shared_ptr<const MaterialValue> Interpreter::parse_material(const Token& kw
   expect_lbrace("material");
   NestGuard guard(*this, kw);
   auto m = std::make_shared<MaterialValue>();
-  take_identifier(*this, ValueType::Material, m);
+  take_value(*this, ValueType::Material, *m);
   for (;;) {
     Token t = next();
     if (t.is(Sym::RBrace)) break;
     if (t.kind == Tok::End) fail_unclosed(kw);
     scene::Transform tr;
     if (try_transform(t, tr)) {
-      if (m->texture && m->texture->pigment) {
-        auto tex = std::make_shared<scene::Texture>(*m->texture);
-        auto p = std::make_shared<scene::Pigment>(*tex->pigment);
-        p->transform = p->transform.then(tr);
-        tex->pigment = p;
-        m->texture = tex;
-      }
+      if (m->texture) m->texture = transformed(m->texture, tr);
       continue;
     }
     if (t.is(Kw::k_texture)) {
-      if (m->texture) note_unsupported(t, "layered textures (only the last texture is used)");
-      m->texture = parse_texture(t);
+      m->texture = layer_textures(*this, t, m->texture, parse_texture(t));
     } else if (t.is(Kw::k_interior)) {
       m->interior = parse_interior(t);
     } else {
@@ -370,14 +539,15 @@ void Interpreter::parse_default(const Token& kw) {
     if (t.is(Kw::k_texture)) {
       auto tex = parse_texture(t);
       d->pigment = tex->pigment;
+      d->normal = tex->normal;
       d->finish = tex->finish;
     } else if (t.is(Kw::k_pigment)) {
       d->pigment = parse_pigment(t);
     } else if (t.is(Kw::k_finish)) {
       d->finish = parse_finish(t);
     } else if (t.is(Kw::k_normal)) {
-      expect_lbrace("normal");
-      skip_block(t, "default normal");
+      d->normal = parse_normal(t);
+      note_unsupported(t, "default normal");
     } else {
       fail(t, "expected texture, pigment, finish or normal in default { }, found " + describe(t));
     }

@@ -1,0 +1,182 @@
+// normal { }: a pattern with its amount (the number after the pattern, or bump_size), the
+// normal-only patterns (bumps, dents, ripples, waves, wrinkles, facets, quilted), bump_map,
+// normal_map, slope_map, accuracy and no_bump_scale, into scene::Normal (POV-Ray 3.7). The
+// pattern itself is the shared grammar's (pattern_grammar.cpp).
+#include "sdl/pattern_grammar.h"
+
+namespace strale::sdl {
+
+namespace {
+
+using scene::PatternKind;
+
+class NormalParser : public PatternEntries {
+ public:
+  explicit NormalParser(Interpreter& in) : in_(in), grammar_(in, include_finder(in)) {}
+
+  // Items until `close` (consumed); `open` names the block in errors.
+  void body(const Token& open, scene::Normal& n, Sym close);
+  void normal_map(const Token& open, scene::Normal& n);
+  void slope_map(const Token& open, scene::Normal& n);
+
+  void clear() override { current_->entries.clear(); }
+  void list(PatternKind, int count) override;
+
+ private:
+  void amount_after_pattern(scene::Normal& n);
+
+  Interpreter& in_;
+  PatternGrammar grammar_;
+  scene::Normal* current_ = nullptr;
+};
+
+// POV-Ray reads an optional amount right after the pattern, a comma before it optional
+// (normal { bumps 0.5 }, normal { gradient x, 0.5 }).
+void NormalParser::amount_after_pattern(scene::Normal& n) {
+  if (in_.accept(Sym::Comma) || in_.starts_float(in_.peek())) n.amount = in_.parse_float();
+}
+
+void NormalParser::body(const Token& open, scene::Normal& n, Sym close) {
+  scene::Normal* outer = current_;
+  current_ = &n;
+  take_value(in_, ValueType::Normal, n);
+  n.where = in_.where(open);
+  for (;;) {
+    Token t = in_.next();
+    if (t.is(close)) break;
+    if (t.kind == Tok::End) in_.fail_unclosed(open);
+    if (in_.try_transform(t, n.transform)) continue;
+    if (t.kind == Tok::Keyword) {
+      switch (t.kw()) {
+        case Kw::k_uv_mapping:
+          n.uv_mapping = true;
+          continue;
+        case Kw::k_bump_map:
+          n.pattern = PatternKind::ImageMap;
+          n.entries.clear();
+          n.image = grammar_.image(
+              t,
+              [&](const Token& k) {
+                if (k.is(Kw::k_bump_size)) {
+                  n.amount = in_.parse_float();
+                } else if (k.is(Kw::k_use_color) || k.is(Kw::k_use_colour)) {
+                  n.bump_use_color = true;
+                } else if (k.is(Kw::k_use_index)) {
+                  n.bump_use_color = false;
+                } else {
+                  return false;
+                }
+                return true;
+              },
+              "map_type, interpolate, once, bump_size, use_color, use_index");
+          continue;
+        case Kw::k_bump_size:
+          n.amount = in_.parse_float();
+          continue;
+        case Kw::k_accuracy:
+          n.accuracy = in_.parse_float();
+          continue;
+        case Kw::k_no_bump_scale:
+          n.no_bump_scale = in_.parse_bool_optional();
+          continue;
+        case Kw::k_normal_map:
+          normal_map(t, n);
+          continue;
+        case Kw::k_slope_map:
+          slope_map(t, n);
+          continue;
+        default:
+          break;
+      }
+    }
+    if (grammar_.pattern(t, n, *this)) {
+      amount_after_pattern(n);
+      continue;
+    }
+    if (grammar_.modifier(t, n)) continue;
+    in_.fail(t, "expected a pattern or normal modifier, found " + in_.describe(t));
+  }
+  current_ = outer;
+}
+
+// Up to `count` normal { } blocks, the comma between them optional; missing ones are flat.
+void NormalParser::list(PatternKind, int count) {
+  scene::Normal& n = *current_;
+  n.entries.assign(count, nullptr);
+  for (int i = 0; i < count; ++i) {
+    if (i > 0) in_.accept(Sym::Comma);
+    Token e = in_.peek();
+    if (!e.is(Kw::k_normal)) break;
+    in_.next();
+    n.entries[i] = in_.parse_normal(e);
+  }
+}
+
+// normal_map { [value normal body] ... } or { NormalMapIdentifier ... }.
+void NormalParser::normal_map(const Token& open, scene::Normal& n) {
+  in_.expect_lbrace("normal_map");
+  n.normal_map.clear();
+  if (const Value* m = take_map_identifier(in_, ValueType::NormalMap))
+    n.normal_map = m->get<scene::Normal>()->normal_map;
+  for (;;) {
+    Token t = in_.next();
+    if (t.is(Sym::RBrace)) break;
+    if (t.kind == Tok::End) in_.fail_unclosed(open);
+    if (!t.is(Sym::LBracket))
+      in_.fail(t, "expected '[' to start a normal map entry, found " + in_.describe(t));
+    scene::NormalMapEntry e;
+    e.value = in_.starts_float(in_.peek()) ? in_.parse_float() : 1.0;  // average: weight 1
+    in_.accept(Sym::Comma);
+    auto entry = std::make_shared<scene::Normal>();
+    body(t, *entry, Sym::RBracket);
+    e.normal = entry;
+    n.normal_map.push_back(e);
+  }
+}
+
+// slope_map { [value <height, slope>] ... } or { SlopeMapIdentifier ... }.
+void NormalParser::slope_map(const Token& open, scene::Normal& n) {
+  in_.expect_lbrace("slope_map");
+  n.slope_map.clear();
+  if (const Value* m = take_map_identifier(in_, ValueType::SlopeMap))
+    n.slope_map = m->get<scene::Normal>()->slope_map;
+  for (;;) {
+    Token t = in_.next();
+    if (t.is(Sym::RBrace)) break;
+    if (t.kind == Tok::End) in_.fail_unclosed(open);
+    if (!t.is(Sym::LBracket))
+      in_.fail(t, "expected '[' to start a slope map entry, found " + in_.describe(t));
+    scene::SlopeMapEntry e;
+    e.value = in_.parse_float();
+    in_.accept(Sym::Comma);
+    e.height_slope = in_.parse_vector2();
+    Token close = in_.next();
+    if (!close.is(Sym::RBracket))
+      in_.fail(close, "expected ']' to end the slope map entry, found " + in_.describe(close));
+    n.slope_map.push_back(e);
+  }
+}
+
+}  // namespace
+
+scene::NormalPtr Interpreter::parse_normal(const Token& kw) {
+  expect_lbrace("normal");
+  NestGuard guard(*this, kw);
+  auto n = std::make_shared<scene::Normal>();
+  NormalParser parser(*this);
+  parser.body(kw, *n, Sym::RBrace);
+  return n;
+}
+
+scene::NormalPtr parse_normal_map_value(Interpreter& in, const Token& kw) {
+  auto n = std::make_shared<scene::Normal>();
+  n->where = in.where(kw);
+  NormalParser parser(in);
+  if (kw.is(Kw::k_slope_map))
+    parser.slope_map(kw, *n);
+  else
+    parser.normal_map(kw, *n);
+  return n;
+}
+
+}  // namespace strale::sdl
