@@ -1,6 +1,9 @@
 #include "render/atmosphere.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <numbers>
 
 namespace strale::render {
 
@@ -41,6 +44,24 @@ Atmosphere::Atmosphere(const scene::Scene& sc, const shading::PigmentContext& pi
     sky_inverse_ = s->transform.inverse();
     emission_ = Rgb(s->emission);
   }
+  for (const auto& r : sc.rainbows) {
+    if (!r || r->width <= 0 || r->color_map.empty() || length(r->direction) == 0) continue;
+    RainbowArc a;
+    a.direction = normalize(r->direction);
+    Vec3 side = cross(r->up, a.direction);
+    if (length(side) == 0) side = cross(Vec3{1, 0, 0}, a.direction);
+    if (length(side) == 0) side = cross(Vec3{0, 1, 0}, a.direction);
+    a.right = normalize(side);
+    a.up = normalize(cross(a.direction, a.right));
+    a.angle = r->angle;
+    a.width = r->width;
+    a.distance = r->distance;
+    a.jitter = r->jitter;
+    a.half_arc = r->arc_angle / 2;
+    a.half_falloff = r->falloff_angle / 2;
+    for (const auto& e : r->color_map) a.color_map.emplace_back(e.value, e.color);
+    rainbows_.push_back(std::move(a));
+  }
   for (const auto& f : sc.fogs) {
     if (!f || std::fabs(f->distance) <= 1e-10) continue;  // POV-Ray: a zero distance is no fog
     FogLayer l;
@@ -74,6 +95,72 @@ Rgb Atmosphere::sky(const Vec3& dir, const Rgb& background, double& see_through)
   Rgb behind = filter * filter_amount + Rgb{transmit, transmit, transmit};
   see_through = grey(behind);
   return col * emission_ + behind * background;
+}
+
+namespace {
+
+scene::Color map_color(const std::vector<std::pair<double, scene::Color>>& map, double v) {
+  if (v <= map.front().first) return map.front().second;
+  for (size_t i = 1; i < map.size(); ++i) {
+    if (v > map[i].first) continue;
+    double span = map[i].first - map[i - 1].first;
+    double t = span > 0 ? (v - map[i - 1].first) / span : 1;
+    const scene::Color &a = map[i - 1].second, &b = map[i].second;
+    return {a.r + (b.r - a.r) * t, a.g + (b.g - a.g) * t, a.b + (b.b - a.b) * t,
+            a.f + (b.f - a.f) * t, a.t + (b.t - a.t) * t};
+  }
+  return map.back().second;
+}
+
+// A repeatable number in [-1, 1] for a direction (the rainbow's jitter).
+double direction_noise(const Vec3& d) {
+  uint64_t h = 1469598103934665603ull;
+  for (double c : {d.x, d.y, d.z}) {
+    int64_t q = static_cast<int64_t>(std::llround(c * 1e6));
+    h = (h ^ static_cast<uint64_t>(q)) * 1099511628211ull;
+  }
+  h ^= h >> 29;
+  return static_cast<double>(h % 2000001) / 1000000.0 - 1;
+}
+
+}  // namespace
+
+// Measured against POV-Ray 3.7: the index is (angle to the direction - (angle - width/2)) /
+// width; x = max(exp(-depth/distance), transmit) faded toward 1 past falloff_angle/2 by a
+// smoothstep that ends at arc_angle/2; with k = filter (1 - x) the colour is
+// (1 - x) R + x ((1 - k) + k R) C.
+void Atmosphere::rainbow(const Ray& ray, double depth, Rgb& colour, double& transmit) const {
+  double len = length(ray.direction);
+  Vec3 d = ray.direction / len;
+  for (const RainbowArc& a : rainbows_) {
+    double cos_a = std::clamp(dot(d, a.direction), -1.0, 1.0);
+    double angle = std::acos(cos_a) * 180 / std::numbers::pi;
+    double index = (angle - (a.angle - a.width / 2)) / a.width;
+    if (a.jitter != 0) index += a.jitter * direction_noise(d);
+    if (index < 0 || index > 1) continue;
+    double fade = 1;
+    if (a.half_arc < 180) {
+      double around = std::fabs(std::atan2(dot(d, a.right), dot(d, a.up))) * 180 / std::numbers::pi;
+      if (around > a.half_arc) continue;
+      if (around > a.half_falloff && a.half_arc > a.half_falloff) {
+        double t = (a.half_arc - around) / (a.half_arc - a.half_falloff);
+        fade = t * t * (3 - 2 * t);
+      }
+    }
+    scene::Color c = map_color(a.color_map, index);
+    double x = a.distance != 0 ? std::exp(-depth * len / a.distance) : 0;
+    x = std::max(x, c.t);
+    x = 1 - fade * (1 - x);
+    double k = c.f * (1 - x);
+    Rgb pass = (Rgb{1 - k, 1 - k, 1 - k} + Rgb(c) * k) * x;
+    colour = Rgb(c) * (1 - x) + pass * colour;
+    transmit *= grey(pass);
+  }
+}
+
+void Atmosphere::atmosphere(const Ray& ray, double depth, Rgb& colour, double& transmit) const {
+  if (!rainbows_.empty()) rainbow(ray, depth, colour, transmit);
+  fog(ray, depth, colour, transmit);
 }
 
 double Atmosphere::fog_transmittance(const FogLayer& f, const Ray& ray, double depth) {

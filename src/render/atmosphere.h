@@ -24,13 +24,21 @@ struct FogLayer {
   math::Vec3 up{0, 1, 0};  // unit
 };
 
+struct RainbowArc {
+  math::Vec3 direction{0, 0, 1};           // unit: the centre of the bow
+  math::Vec3 up{0, 1, 0}, right{1, 0, 0};  // unit, across direction: arc angles start at up
+  double angle = 0, width = 0, distance = 1e7, jitter = 0;
+  double half_arc = 180, half_falloff = 180;  // degrees either side of up
+  std::vector<std::pair<double, scene::Color>> color_map;
+};
+
 class Atmosphere {
  public:
   Atmosphere() = default;
   Atmosphere(const scene::Scene& scene, const shading::PigmentContext& pigments);
 
   bool has_sky() const { return !sky_.empty(); }
-  bool has_fog() const { return !fogs_.empty(); }
+  bool has_fog() const { return !fogs_.empty() || !rainbows_.empty(); }
 
   // The sky along the unit direction dir, over `background` (what shows through the layers);
   // `see_through` receives the fraction of the background that shows (grey).
@@ -41,6 +49,10 @@ class Atmosphere {
   // `transmit` is multiplied by what of it still shows (grey).
   void fog(const math::Ray& ray, double depth, shading::Rgb& colour, double& transmit) const;
 
+  // Rainbows, then fogs, along ray over depth, as fog() (rainbows are fog-like bands).
+  void atmosphere(const math::Ray& ray, double depth, shading::Rgb& colour, double& transmit) const;
+  void rainbow(const math::Ray& ray, double depth, shading::Rgb& colour, double& transmit) const;
+
   // The fraction of light passing one fog over depth, before its transmit floor (tests).
   static double fog_transmittance(const FogLayer& f, const math::Ray& ray, double depth);
 
@@ -49,6 +61,7 @@ class Atmosphere {
   math::Transform sky_inverse_;
   shading::Rgb emission_{1, 1, 1};
   std::vector<FogLayer> fogs_;
+  std::vector<RainbowArc> rainbows_;
 };
 
 }  // namespace strale::render

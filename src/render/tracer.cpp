@@ -191,7 +191,7 @@ TraceResult Tracer::trace(const Ray& ray, int level, double weight, ThreadStats&
   }
   if (atm.has_fog() && inside == 0) {
     double transmit = 1 - r.alpha;
-    atm.fog(ray, depth, r.color, transmit);
+    atm.atmosphere(ray, depth, r.color, transmit);
     r.alpha = 1 - transmit;
   }
   return r;

@@ -40,7 +40,8 @@ struct Fog {
 // rainbow { }: POV-Ray 3.7 takes no transforms here, and refuses arc_angle < falloff_angle.
 struct Rainbow {
   Vec3 direction;
-  double angle = 0, width = 0, distance = 0;
+  double angle = 0, width = 0;
+  double distance = 1e7;  // "a sufficiently large value" (POV-Ray: no bow on objects)
   double jitter = 0;
   Vec3 up{0, 1, 0};
   double arc_angle = 180, falloff_angle = 180;

@@ -57,7 +57,6 @@ void Interpreter::parse_top_level(const Token& t) {
       }
       case Kw::k_rainbow:
         scene_.rainbows.push_back(parse_rainbow(t));
-        note_unsupported(t, "rainbow");
         return;
       case Kw::k_sky_sphere:
         scene_.sky_sphere = parse_sky_sphere(t);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "image/image.h"
@@ -178,4 +179,56 @@ TEST(SkySphere, SeenInAMirror) {
       "  [0.5 rgb <0, 1, 0>] [1 rgb <0, 1, 0>] } } }\n",
       4, 4);
   expect_rgb(img, 2, 2, 1, 0, 0);
+}
+
+namespace {
+
+// A rainbow about +z, 15 to 25 degrees from it, red inside to blue outside, on a 101 x 101
+// view of 90 degrees; `extra` adds items.
+std::string rainbow_scene(const std::string& filter_transmit, const std::string& extra) {
+  return "camera { location 0 direction z right x up y }\n"
+         "background { rgb <0.8, 1, 0.6> }\n"
+         "rainbow { direction z angle 20 width 10 distance 1e7 " +
+         extra + " color_map { [0 rgbft <1, 0.2, 0, " + filter_transmit +
+         ">] [1 rgbft <0, 0.2, 1, " + filter_transmit + ">] } }\n";
+}
+
+Vec3 pixel_direction(int x, int y) {
+  return normalize(Vec3((x + 0.5) / 101 - 0.5, 0.5 - (y + 0.5) / 101, 1));
+}
+
+}  // namespace
+
+TEST(Rainbow, BandIndexedByTheAngleToItsDirection) {
+  auto img = render_linear(rainbow_scene("0, 0.3", ""), 101, 101);
+  int hits = 0;
+  for (int x = 50; x < 101; x += 2) {
+    Vec3 d = pixel_direction(x, 50);
+    double angle = std::acos(d.z) * 180 / std::numbers::pi;
+    double index = (angle - 15) / 10;
+    if (index < 0.02 || index > 0.98) {  // outside the band: the background only
+      if (index < -0.02 || index > 1.02) expect_rgb(img, x, 50, 0.8, 1, 0.6, 1e-5);
+      continue;
+    }
+    ++hits;
+    double x_pass = 0.3;  // the transmit floor: the bow is at "infinity"
+    double r = 1 - index, b = index;
+    expect_rgb(img, x, 50, (1 - x_pass) * r + x_pass * 0.8, (1 - x_pass) * 0.2 + x_pass * 1,
+               (1 - x_pass) * b + x_pass * 0.6, 1e-5);
+  }
+  EXPECT_GE(hits, 3);
+}
+
+TEST(Rainbow, FilterAndArcAsPovRayDrewThem) {
+  // The values POV-Ray 3.7 wrote at these pixels (16-bit linear output).
+  auto img = render_linear(rainbow_scene("0.5, 0.3", ""), 101, 101);
+  expect_rgb(img, 50, 13, 0.53863, 0.35599, 0.50762, 3e-5);
+  auto arc = render_linear(
+      "camera { location 0 direction z right x up y }\nbackground { rgb <0, 1, 0> }\n"
+      "rainbow { direction z angle 20 width 10 distance 1e7 arc_angle 120 falloff_angle 60\n"
+      "  color_map { [0 rgbft <1, 0, 0, 0.5, 0.3>] [1 rgbft <0, 0, 1, 0.5, 0.3>] } }\n",
+      101, 101);
+  expect_rgb(arc, 50, 13, 0.34162, 0.195, 0.35837, 3e-5);   // inside falloff_angle / 2
+  expect_rgb(arc, 74, 22, 0.24685, 0.37546, 0.2527, 3e-5);  // fading: 40.6 degrees round
+  expect_rgb(arc, 13, 50, 0, 1, 0, 1e-6);                   // beyond arc_angle / 2
 }

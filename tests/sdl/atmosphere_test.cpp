@@ -104,7 +104,7 @@ TEST(Rainbow, EveryItemIsKept) {
   EXPECT_EQ(r.color_map[1].value, 1.0);
   EXPECT_EQ(r.color_map[1].color.b, 1);
   EXPECT_EQ(r.color_map[1].color.f, 0.75);
-  EXPECT_TRUE(noted(s, "rainbow"));
+  EXPECT_TRUE(s.unsupported.empty());  // drawn
 }
 
 TEST(Rainbow, IdentifierAndErrors) {
