@@ -225,7 +225,9 @@ class Builder {
       if (c.kind == scene::CsgKind::Difference && k > 0) s->inverted = !s->inverted;
       kids.push_back(std::move(s));
     }
-    if (c.light_group) {  // its lights light the whole scene for now (the SDL warned)
+    if (c.light_group) {  // its lights light only its objects (and the scene's, with global_lights)
+      int group = static_cast<int>(out_.group_global_lights.size());
+      out_.group_global_lights.push_back(c.global_lights);
       for (const auto& l : c.lights) {
         scene::Light lw = *l;
         lw.location = w.point(l->location);
@@ -233,7 +235,12 @@ class Builder {
         lw.axis1 = w.vector(l->axis1);
         lw.axis2 = w.vector(l->axis2);
         out_.lights.push_back(make_light(lw, *this));
+        out_.lights.back().group = group;
       }
+      for (auto& kid : kids)  // an inner group keeps its own
+        kid->for_each_leaf([group](Shape& leaf) {
+          if (leaf.light_group == 0) leaf.light_group = group;
+        });
     }
     if (kids.empty()) return nullptr;
     shapes::CsgOp op = shapes::CsgOp::Union;

@@ -34,6 +34,7 @@ struct LightInfo {
   // Spot lights: unit axis from the light toward point_at, and cosines of the cone angles.
   math::Vec3 spot_axis;
   double cos_radius = 1, cos_falloff = 1, tightness = 0;
+  int group = 0;  // a light_group's index in RenderScene::group_global_lights; 0: the scene's
 };
 
 struct RenderScene {
@@ -50,6 +51,8 @@ struct RenderScene {
   CameraModel camera{scene::Camera{}};
   size_t finite_count = 0;
   Atmosphere atmosphere;  // sky_sphere and fog
+  // Per light_group (index 0 stands for the scene): whether the scene's lights light it too.
+  std::vector<bool> group_global_lights{true};
   int camera_inside = 0;  // solid (not hollow) objects holding the camera: no fog along its rays
 };
 

@@ -217,8 +217,10 @@ Rgb Tracer::shade(const Ray& ray, const Hit& hit, int level, double weight, Thre
   double cos_i = dot(to_eye, n);
   Vec3 refl_dir = ray.direction + n * (2 * cos_i);
   const bool highlights = mat.highlights;
+  const int group = hit.shape->light_group;
   for (size_t i = 0; i < scene_.lights.size(); ++i) {
     const LightInfo& l = scene_.lights[i];
+    if (l.group != group && (l.group != 0 || !scene_.group_global_lights[group])) continue;
     Vec3 to_light;
     double dist;
     Rgb lc = light_colour_at(l, p, to_light, dist);

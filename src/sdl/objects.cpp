@@ -84,7 +84,6 @@ Value parse_light_group(Interpreter& in, const Token& kw, std::shared_ptr<scene:
       c.children.push_back(obj);
     }
   }
-  if (!c.lights.empty()) in.note_unsupported(kw, "light_group lights (they light the whole scene)");
   o->shape = std::move(c);
   return Value::of(ValueType::Object, scene::ObjectPtr(o));
 }

@@ -113,6 +113,7 @@ class Shape {
   bool no_reflection = false;
   bool no_image = false;
   bool hollow = false;  // fog goes on inside it (render/tracer.cpp)
+  int light_group = 0;  // lit only by this light_group's lights (render/build.h); 0: none
 
  protected:
   virtual bool contains(const Vec3& p) const = 0;

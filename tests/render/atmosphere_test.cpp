@@ -1,6 +1,7 @@
 // The sky_sphere and fog as drawn, against closed forms: constant fog blends exp(-d/D) of the
 // object with the fog colour, ground fog thins as 1 / (1 + ((h - offset) / alt)^2), the sky is
-// its pigment at the ray's direction, and layers and filters combine as POV-Ray 3.7 measured.
+// its pigment at the ray's direction, layers and filters combine as POV-Ray 3.7 measured, and
+// a light group's lights light only its objects.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -231,4 +232,25 @@ TEST(Rainbow, FilterAndArcAsPovRayDrewThem) {
   expect_rgb(arc, 50, 13, 0.34162, 0.195, 0.35837, 3e-5);   // inside falloff_angle / 2
   expect_rgb(arc, 74, 22, 0.24685, 0.37546, 0.2527, 3e-5);  // fading: 40.6 degrees round
   expect_rgb(arc, 13, 50, 0, 1, 0, 1e-6);                   // beyond arc_angle / 2
+}
+
+TEST(LightGroup, ItsLightsLightOnlyItsObjects) {
+  // POV-Ray 3.7 drew <1, 0, 0> | <0, 0, 1> here, and <1, 0, 1> | <0, 0, 1> with global_lights.
+  auto scene = [](const char* global) {
+    return std::string(
+               "camera { orthographic location <0, 0, -5> direction z right 4*x up 4*y }\n"
+               "light_source { <0, 0, -1000> rgb <0, 0, 1> }\n"
+               "light_group { light_source { <0, 0, -1000> rgb <1, 0, 0> }\n"
+               "  box { <-2, -2, 0>, <-0.1, 2, 1> pigment { rgb 1 } finish { ambient 0 "
+               "diffuse 1 } } ") +
+           global +
+           " }\n"
+           "box { <0.1, -2, 0>, <2, 2, 1> pigment { rgb 1 } finish { ambient 0 diffuse 1 } }\n";
+  };
+  auto own = render_linear(scene(""), 4, 4);
+  expect_rgb(own, 0, 1, 1, 0, 0, 1e-5);
+  expect_rgb(own, 3, 1, 0, 0, 1, 1e-5);
+  auto both = render_linear(scene("global_lights"), 4, 4);
+  expect_rgb(both, 0, 1, 1, 0, 1, 1e-5);
+  expect_rgb(both, 3, 1, 0, 0, 1, 1e-5);
 }
