@@ -23,7 +23,13 @@ Lathe::Lathe(std::vector<Segment2> profile) : Shape(ShapeKind::Lathe), segs_(std
   if (segs_.empty()) return;
   constexpr double inf = BBox::kInf;
   Vec2 lo{inf, inf}, hi{-inf, -inf};
-  for (const Segment2& s : segs_) s.extend_bounds(lo, hi);
+  for (const Segment2& s : segs_) {
+    Vec2 slo{inf, inf}, shi{-inf, -inf};
+    s.extend_bounds(slo, shi);
+    double sr = std::max(std::fabs(slo.x), std::fabs(shi.x)), pad = 1e-9 * (1 + sr);
+    boxes_.push_back({{-sr - pad, slo.y - pad, -sr - pad}, {sr + pad, shi.y + pad, sr + pad}});
+    s.extend_bounds(lo, hi);
+  }
   double r = std::max(std::fabs(lo.x), std::fabs(hi.x));
   bounds_ = {{-r, lo.y, -r}, {r, hi.y, r}};
   size_ = std::max({r, hi.y - lo.y, 1e-9});
@@ -64,7 +70,10 @@ void Lathe::hits(const Ray& ray, double tmin, double tmax, std::vector<Hit>& out
   // The squared distance from the axis along the ray: A t^2 + B t + C.
   double A = d.x * d.x + d.z * d.z, B = 2 * (o.x * d.x + o.z * d.z), C = o.x * o.x + o.z * o.z;
   bool level = std::fabs(d.y) <= 1e-12 * length(d);
-  for (const Segment2& seg : segs_) {
+  for (size_t i = 0; i < segs_.size(); ++i) {
+    const Segment2& seg = segs_[i];
+    double s0 = tmin, s1 = tmax;
+    if (!boxes_[i].intersect(o, inv, s0, s1)) continue;
     std::vector<double> ys(seg.y, seg.y + 4), rs(seg.x, seg.x + 4);
     if (level) {
       ys[0] -= o.y;

@@ -28,6 +28,7 @@ class Lathe final : public Shape {
   Hit make_hit(const Ray& ray, double t, const Segment2& seg, double s) const;
 
   std::vector<Segment2> segs_;
+  std::vector<BBox> boxes_;  // of each segment's surface, to skip the ones a ray misses
   BBox bounds_;
   double size_ = 1;
 };
