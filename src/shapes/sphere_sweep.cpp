@@ -55,7 +55,7 @@ double nearest_s(const SweepSegment& g, const Vec3& p) {
     return std::clamp((u + q) / L, 0.0, 1.0);
   }
   // Samples, then golden-section search around the best one.
-  constexpr int kSamples = 24;
+  constexpr int kSamples = 16;
   int best = 0;
   double best_v = seg_value(g, p, 0);
   for (int i = 1; i <= kSamples; ++i) {
@@ -67,7 +67,7 @@ double nearest_s(const SweepSegment& g, const Vec3& p) {
   constexpr double phi = 0.6180339887498949;
   double x1 = b - phi * (b - a), x2 = a + phi * (b - a);
   double f1 = seg_value(g, p, x1), f2 = seg_value(g, p, x2);
-  for (int it = 0; it < 40; ++it) {
+  for (int it = 0; it < 32; ++it) {
     if (f1 < f2) {
       b = x2, x2 = x1, f2 = f1;
       x1 = b - phi * (b - a);
