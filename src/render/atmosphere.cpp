@@ -182,7 +182,8 @@ double Atmosphere::fog_transmittance(const FogLayer& f, const Ray& ray, double d
 
 // POV-Ray's blend over all fogs: each fog of transmittance x (at least its transmit) adds
 // (1 - x) of its colour and passes x of the light behind, of which `filter` is tinted by it.
-void Atmosphere::fog(const Ray& ray, double depth, Rgb& colour, double& transmit) const {
+void Atmosphere::fog(const Ray& ray, double depth, Rgb& colour, double& transmit,
+                     bool shadow) const {
   if (fogs_.empty()) return;
   Rgb att{1, 1, 1}, sum;
   for (const FogLayer& f : fogs_) {
@@ -190,7 +191,7 @@ void Atmosphere::fog(const Ray& ray, double depth, Rgb& colour, double& transmit
     if (x < f.color.t) x = f.color.t;
     Rgb tint = Rgb{1 - f.color.f, 1 - f.color.f, 1 - f.color.f} + Rgb(f.color) * f.color.f;
     att = att * tint * x;
-    sum += Rgb(f.color) * (1 - x);
+    if (!shadow) sum += Rgb(f.color) * (1 - x);
   }
   colour = sum + att * colour;
   transmit *= grey(att);

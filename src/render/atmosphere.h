@@ -46,8 +46,10 @@ class Atmosphere {
                    double& see_through) const;
 
   // Fogs the colour seen along ray over `depth` (world units; kMissDepth for a miss);
-  // `transmit` is multiplied by what of it still shows (grey).
-  void fog(const math::Ray& ray, double depth, shading::Rgb& colour, double& transmit) const;
+  // `transmit` is multiplied by what of it still shows (grey). A shadow ray (light toward a
+  // surface) is only dimmed: the fog adds no colour of its own.
+  void fog(const math::Ray& ray, double depth, shading::Rgb& colour, double& transmit,
+           bool shadow = false) const;
 
   // Rainbows, then fogs, along ray over depth, as fog() (rainbows are fog-like bands).
   void atmosphere(const math::Ray& ray, double depth, shading::Rgb& colour, double& transmit) const;

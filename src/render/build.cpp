@@ -510,6 +510,7 @@ LightInfo make_light(const scene::Light& l, Builder& b) {
   li.location = l.location;
   li.color = shading::Rgb(l.color);
   li.shadowless = l.shadowless;
+  li.media_attenuation = l.media_attenuation;
   li.fade_distance = l.fade_distance;
   li.fade_power = l.fade_power;
   Vec3 axis = l.point_at - l.location;

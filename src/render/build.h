@@ -34,6 +34,7 @@ struct LightInfo {
   // Spot lights: unit axis from the light toward point_at, and cosines of the cone angles.
   math::Vec3 spot_axis;
   double cos_radius = 1, cos_falloff = 1, tightness = 0;
+  bool media_attenuation = false;  // fog dims its light on the way (POV-Ray: shadow rays)
   int group = 0;  // a light_group's index in RenderScene::group_global_lights; 0: the scene's
 };
 

@@ -232,6 +232,10 @@ Rgb Tracer::shade(const Ray& ray, const Hit& hit, int level, double weight, Thre
       if (through.is_zero()) continue;
       lc = lc * through;
     }
+    if (l.media_attenuation && inside == 0 && scene_.atmosphere.has_fog()) {
+      double unused = 1;  // media_attenuation: the fog dims the light on its way
+      scene_.atmosphere.fog(Ray{p, to_light}, dist, lc, unused, true);
+    }
     double d = shading::diffuse_factor(fin, cos_nl);
     if (d > 0) col += lc * pig * d;
     if (highlights) {

@@ -254,3 +254,19 @@ TEST(LightGroup, ItsLightsLightOnlyItsObjects) {
   expect_rgb(both, 0, 1, 1, 0, 1, 1e-5);
   expect_rgb(both, 3, 1, 0, 0, 1, 1e-5);
 }
+
+TEST(Fog, DimsTheLightOfMediaAttenuatedLightsOnly) {
+  // POV-Ray 3.7: a lit plane 10 from the camera, 100 from the light, fog distance 100 gives
+  // exp(-0.1), and exp(-0.1) exp(-1) with media_attenuation on (measured 0.9048, 0.33286).
+  auto scene = [](const char* attenuation) {
+    return std::string("camera { location 0 look_at z }\nlight_source { <0, 0, -90> rgb 1 ") +
+           attenuation +
+           " }\nplane { -z, -10 pigment { rgb 1 } finish { ambient 0 diffuse 1 } }\n"
+           "fog { distance 100 rgb 0 }\n";
+  };
+  double cam = std::exp(-0.1), light = std::exp(-1.0);
+  // The middle pixel of 5 x 5 looks straight along the axis.
+  expect_rgb(render_linear(scene(""), 5, 5), 2, 2, cam, cam, cam, 1e-5);
+  expect_rgb(render_linear(scene("media_attenuation on"), 5, 5), 2, 2, cam * light, cam * light,
+             cam * light, 1e-5);
+}
