@@ -203,7 +203,19 @@ FindFile include_finder(Interpreter& in) {
 const Value* take_map_identifier(Interpreter& in, ValueType type) {
   Token t = in.peek();
   if (t.kind != Tok::Ident) return nullptr;
-  const Value* v = in.lookup(t.index);
+  Value* v = in.lookup(t.index);
+  if (v && v->type == ValueType::Array) {  // an array of maps: its element, indices read
+    const auto& elements = v->get<ArrayValue>()->elements;
+    auto first = std::find_if(elements.begin(), elements.end(),
+                              [](const Value& e) { return e.type != ValueType::None; });
+    if (first == elements.end() || first->type != type) return nullptr;
+    in.next();
+    const Value* e = in.index_array(v, t, false);
+    if (e->type != type)
+      in.fail(t, "element of '" + in.ident_name(t) + "' is a " + value_type_name(e->type) +
+                     ", not a " + value_type_name(type));
+    return e;
+  }
   if (!v || v->type != type) return nullptr;
   in.next();
   return v;

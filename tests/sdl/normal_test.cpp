@@ -119,13 +119,15 @@ TEST(Normal, IdentifiersAndMapValues) {
       "#declare NM = normal_map { [0 bumps] [1 dents] }\n"
       "#declare SM = slope_map { [0 <0, 1>] [1 <1, 0>] }\n"
       "#declare A = array[2] { normal { waves 0.1 }, normal { ripples 0.2 } }\n"
+      "#declare MA = array[2] { normal_map { [0 bumps] }, normal_map { [0 dents] [1 waves] } }\n"
       "#declare P = pigment { rgb 1 }\n"
       "#declare F = finish { phong 1 }\n"
       "sphere { 0, 1 normal { N translate x } }\n"
       "sphere { 0, 1 normal { gradient y normal_map { NM } } }\n"
       "sphere { 0, 1 normal { wood slope_map { SM } } }\n"
       "sphere { 0, 1 normal { A[1] } }\n"
-      "sphere { 0, 1 texture { P N F } }\n");
+      "sphere { 0, 1 texture { P N F } }\n"
+      "sphere { 0, 1 normal { bozo normal_map { MA[1] } } }\n");
   const auto& a = normal_of(s, 0);
   EXPECT_EQ(a.pattern, PatternKind::Bumps);
   EXPECT_DOUBLE_EQ(a.amount, 0.3);
@@ -139,6 +141,9 @@ TEST(Normal, IdentifiersAndMapValues) {
   ASSERT_TRUE(t.normal && t.pigment && t.finish);
   EXPECT_EQ(t.normal->pattern, PatternKind::Bumps);
   EXPECT_DOUBLE_EQ(t.finish->phong, 1);
+  const auto& from_array = normal_of(s, 5);
+  ASSERT_EQ(from_array.normal_map.size(), 2u);
+  EXPECT_EQ(from_array.normal_map[1].normal->pattern, PatternKind::Waves);
 }
 
 TEST(Normal, EveryPlaceKeepsIt) {
