@@ -75,6 +75,7 @@ void DensityParser::list(PatternKind, int count) {
 // density_map { [value density body] ... }. POV-Ray 3.7 refuses a density_map identifier here
 // ("Must have at least one entry"), so an identifier is an error as any non-entry is.
 void DensityParser::density_map(const Token& open, scene::Density& d) {
+  NestGuard guard(in_, open);  // maps nest through their entries' bodies
   in_.expect_lbrace("density_map");
   d.density_map.clear();
   for (;;) {

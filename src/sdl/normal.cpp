@@ -114,6 +114,7 @@ void NormalParser::list(PatternKind, int count) {
 
 // normal_map { [value normal body] ... } or { NormalMapIdentifier ... }.
 void NormalParser::normal_map(const Token& open, scene::Normal& n) {
+  NestGuard guard(in_, open);  // maps nest through their entries' bodies
   in_.expect_lbrace("normal_map");
   n.normal_map.clear();
   if (const Value* m = take_map_identifier(in_, ValueType::NormalMap))

@@ -150,6 +150,7 @@ void PigmentParser::list(PatternKind kind, int count) {
 
 // pigment_map { [value pigment body] ... } or { PigmentMapIdentifier }.
 void PigmentParser::pigment_map(const Token& open, scene::Pigment& p) {
+  NestGuard guard(in_, open);  // maps nest through their entries' bodies
   in_.expect_lbrace("pigment_map");
   p.pigment_map.clear();
   if (const Value* m = take_map_identifier(in_, ValueType::PigmentMap))

@@ -242,7 +242,8 @@ void TextureParser::tiles(const Token& kw, scene::Texture& tex) {
     if (tex.entries[side]) in_.fail(first, "tiles: one (layered) texture per tile");
     tex.entries[side] = parse_texture_layers(in_, first);
   }
-  if (side == 0) in_.fail(kw, "tiles needs tile2 and its texture");
+  if (!tex.entries[0] || !tex.entries[1])
+    in_.fail(kw, "tiles needs a texture before tile2 and one after it");
 }
 
 // material_map { [type] "file" [modifiers] texture { } ... }: the image's index picks a texture.
@@ -263,6 +264,7 @@ void TextureParser::material_map(const Token& kw, scene::Texture& tex) {
 
 // texture_map { [value texture body] ... } or { TextureMapIdentifier ... }.
 void TextureParser::texture_map(const Token& open, scene::Texture& tex) {
+  NestGuard guard(in_, open);  // maps nest through their entries' bodies
   in_.expect_lbrace("texture_map");
   tex.texture_map.clear();
   if (const Value* m = take_map_identifier(in_, ValueType::TextureMap))

@@ -194,6 +194,10 @@ TEST(TexturePatterns, Errors) {
                "expected pigment, finish, normal");
   expect_error("sphere { 0, 1 texture { tiles { texture { pigment { rgb 1 } } } } }", "1:25",
                "tile2");
+  expect_error("sphere { 0, 1 texture { tiles { tile2 texture { pigment { rgb 1 } } } } }", "1:25",
+               "before tile2");
+  expect_error("sphere { 0, 1 texture { material_map { png \"bumpmap_.png\" } } }", "1:25",
+               "at least one texture");
   expect_error("sphere { 0, 1 finish { irid { 0.3 frob } } }", "1:35", "thickness");
   expect_error("sphere { 0, 1 finish { subsurface { 0.3 } } }", "1:37", "translucency");
   expect_error("sphere { 0, 1 texture { pigment { rgb 1 } turbulence 0.5 } }", "1:43",
