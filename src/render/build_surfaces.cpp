@@ -261,11 +261,41 @@ MeshInput sweep_input(const scene::Sweep& s, const Transform& world,
   return in;
 }
 
+namespace {
+
+bool opaque(const scene::Color& c) {
+  return c.f == 0 && c.t == 0;
+}
+
+// Whether a pigment hides what lies below it everywhere (null: POV-Ray's black).
+bool opaque(const scene::Pigment* p) {
+  if (!p) return true;
+  if (p->pattern == scene::PatternKind::Solid) return opaque(p->color);
+  if (p->image && (p->image->once || p->image->filter_all > 0 || p->image->transmit_all > 0 ||
+                   !p->image->filter_index.empty() || !p->image->transmit_index.empty()))
+    return false;
+  for (const auto& e : p->color_map)
+    if (!opaque(e.color)) return false;
+  for (const auto& e : p->pigment_map)
+    if (!opaque(e.pigment.get())) return false;
+  for (const auto& e : p->entries)
+    if (!opaque(e.get())) return false;
+  return true;
+}
+
+}  // namespace
+
 std::shared_ptr<const scene::Texture> drawn_texture(const scene::Texture* tex) {
   if (!tex) return nullptr;
   const scene::Texture* inner = nullptr;
   if (!tex->layers.empty()) {
+    // The topmost layer that hides the ones below it (what POV-Ray shows there), else the bottom.
     inner = tex->layers.front().get();
+    for (auto l = tex->layers.rbegin(); l != tex->layers.rend(); ++l)
+      if (!(*l)->layers.empty() || (*l)->pattern || opaque((*l)->pigment.get())) {
+        inner = l->get();
+        break;
+      }
   } else if (tex->pattern) {
     for (const auto& e : tex->entries)
       if (e) {

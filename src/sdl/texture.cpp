@@ -445,7 +445,7 @@ scene::TexturePtr layer_textures(Interpreter& in, const Token& at, const scene::
   }
   layered->layers.push_back(top);
   layered->where = base->where;
-  in.note_unsupported(at, "layered textures (only the bottom layer is drawn)");
+  in.note_unsupported(at, "layered textures (one layer is drawn: the topmost opaque one)");
   return layered;
 }
 

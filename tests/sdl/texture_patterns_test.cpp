@@ -178,6 +178,17 @@ TEST(TexturePatterns, RendererDrawsTheBottomLayerOrTheFirstEntry) {
   EXPECT_EQ(render::drawn_texture(nullptr), nullptr);
 }
 
+TEST(TexturePatterns, AnOpaqueTopLayerHidesTheOnesBelow) {
+  auto s = parse(
+      "sphere { 0, 1 pigment { rgb x } texture { pigment { rgb y } } texture { pigment { "
+      "gradient x color_map { [0 rgbt 1] [1 rgb 1] } } } }\n"
+      "sphere { 0, 1 pigment { rgb x } texture { pigment { checker rgb y, rgb z } } }\n");
+  // The top layer lets the middle one show through; the middle one is opaque.
+  EXPECT_EQ(color_of(render::drawn_texture(s.objects[0]->texture.get())), scene::Color(0, 1, 0));
+  auto top = render::drawn_texture(s.objects[1]->texture.get());
+  EXPECT_EQ(top->pigment->pattern, PatternKind::Checker);
+}
+
 TEST(TexturePatterns, Errors) {
   const std::string two = "texture { pigment { rgb x } } texture { pigment { rgb y } }";
   expect_error("sphere { 0, 1 texture { checker " + two + " pigment { rgb 1 } } }", "1:93",
