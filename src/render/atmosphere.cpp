@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <numbers>
 
+#include "functions/internal/noise.h"
+
 namespace strale::render {
 
 using math::Ray;
@@ -72,6 +74,13 @@ Atmosphere::Atmosphere(const scene::Scene& sc, const shading::PigmentContext& pi
     l.alt = f->fog_alt;
     double n = length(f->up);
     l.up = n > 0 ? f->up / n : Vec3{0, 1, 0};
+    l.turbulence = f->turbulence;
+    l.turb_depth = f->turb_depth;
+    l.omega = f->omega;
+    l.lambda = f->lambda;
+    l.octaves = std::clamp(f->octaves, 1, 10);  // POV-Ray's bounds
+    l.noise_generator = sc.settings.noise_generator;
+    l.to_fog = f->transform.inverse();
     fogs_.push_back(l);
   }
 }
@@ -177,7 +186,28 @@ double Atmosphere::fog_transmittance(const FogLayer& f, const Ray& ray, double d
       optical = ground_integral(std::min(h0, h1), std::max(h0, h1), f.alt) / std::fabs(k);
     }
   }
+  if (f.turbulence.x != 0 || f.turbulence.y != 0 || f.turbulence.z != 0) {
+    // The nearer the stretch's end, the more the turbulence thins it (none for a miss).
+    Vec3 p = f.to_fog.point(ray.at(depth / 2));
+    p = Vec3{p.x * f.turbulence.x, p.y * f.turbulence.y, p.z * f.turbulence.z};
+    double k = std::exp(-d / f.distance);  // the stretch's length, not its optical depth
+    optical *= 1 - k * std::min(1.0, fog_turbulence(f, p) * f.turb_depth);
+  }
   return std::exp(-optical / f.distance);
+}
+
+// Scalar turbulence in [0, 1]: octaves of noise, each omega times weaker at lambda times the
+// frequency, normalised by the weights' sum.
+double Atmosphere::fog_turbulence(const FogLayer& f, const Vec3& p) {
+  double sum = 0, weight = 1, total = 0, scale = 1;
+  for (int i = 0; i < f.octaves; ++i) {
+    sum += weight *
+           functions::internal::noise01(p.x * scale, p.y * scale, p.z * scale, f.noise_generator);
+    total += weight;
+    weight *= f.omega;
+    scale *= f.lambda;
+  }
+  return total > 0 ? sum / total : 0;
 }
 
 // POV-Ray's blend over all fogs: each fog of transmittance x (at least its transmit) adds

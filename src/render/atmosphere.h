@@ -22,6 +22,12 @@ struct FogLayer {
   scene::Color color;  // with filter and transmit
   double offset = 0, alt = 0;
   math::Vec3 up{0, 1, 0};  // unit
+  // Turbulence (zero: none): read once at the middle of the fogged stretch, in fog space
+  // scaled by it, it thins the fog there (POV-Ray's rule; Strale's own noise).
+  math::Vec3 turbulence;
+  double turb_depth = 0.5, omega = 0.5, lambda = 2;
+  int octaves = 6, noise_generator = 2;
+  math::Transform to_fog;  // world to fog space
 };
 
 struct RainbowArc {
@@ -57,6 +63,7 @@ class Atmosphere {
 
   // The fraction of light passing one fog over depth, before its transmit floor (tests).
   static double fog_transmittance(const FogLayer& f, const math::Ray& ray, double depth);
+  static double fog_turbulence(const FogLayer& f, const math::Vec3& fog_point);
 
  private:
   std::vector<std::unique_ptr<shading::Pigment>> sky_;  // bottom first

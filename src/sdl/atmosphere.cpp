@@ -68,11 +68,21 @@ std::shared_ptr<const scene::Fog> Interpreter::parse_fog(const Token& kw) {
       f->color = parse_color();
       continue;
     }
+    if (starts_float(t)) {  // the old form: the distance without its keyword
+      unget();
+      f->distance = parse_float();
+      warn(t, "should use the distance keyword in fog { }");
+      continue;
+    }
     if (t.kind != Tok::Keyword) fail(t, "expected a fog item, found " + describe(t));
     switch (t.kw()) {
-      case Kw::k_fog_type:
+      case Kw::k_fog_type: {
+        Token at = peek();
         f->fog_type = parse_int(*this);
+        if (f->fog_type < 1 || f->fog_type > 2)
+          warn(at, "unknown fog type " + std::to_string(f->fog_type) + " (drawn as 1)");
         break;
+      }
       case Kw::k_distance:
         f->distance = parse_float();
         break;

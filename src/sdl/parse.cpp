@@ -47,14 +47,9 @@ void Interpreter::parse_top_level(const Token& t) {
         note_unsupported(t, "media");
         return;
       // The atmosphere: every fog and rainbow is kept, the last sky_sphere replaces the others.
-      case Kw::k_fog: {
-        auto f = parse_fog(t);
-        const scene::Vec3& turb = f->turbulence;
-        if (turb.x != 0 || turb.y != 0 || turb.z != 0)
-          note_unsupported(t, "fog turbulence (drawn without it)");
-        scene_.fogs.push_back(std::move(f));
+      case Kw::k_fog:
+        scene_.fogs.push_back(parse_fog(t));
         return;
-      }
       case Kw::k_rainbow:
         scene_.rainbows.push_back(parse_rainbow(t));
         return;

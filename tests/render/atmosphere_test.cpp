@@ -270,3 +270,29 @@ TEST(Fog, DimsTheLightOfMediaAttenuatedLightsOnly) {
   expect_rgb(render_linear(scene("media_attenuation on"), 5, 5), 2, 2, cam * light, cam * light,
              cam * light, 1e-5);
 }
+
+TEST(Fog, TurbulenceThinsTheFogWithinItsBounds) {
+  // POV-Ray's rule: the optical depth w becomes w (1 - k min(1, T turb_depth)) with
+  // k = exp(-w / D) and the turbulence T in [0, 1]: between exp(-w/D) and exp(-w (1 - k)/D).
+  render::FogLayer f;
+  f.distance = 4;
+  f.turbulence = {0.7, 0.7, 0.7};
+  f.turb_depth = 1;
+  double w = 5, k = std::exp(-w / 4);
+  int thinner = 0;
+  for (int i = 0; i < 50; ++i) {
+    math::Ray ray{{0.37 * i, 0.11 * i, 0}, {0, 0, 1}};
+    double x = render::Atmosphere::fog_transmittance(f, ray, w);
+    EXPECT_GE(x, std::exp(-w / 4) - 1e-12);
+    EXPECT_LE(x, std::exp(-w * (1 - k) / 4) + 1e-12);
+    Vec3 mid = ray.at(w / 2);
+    double t = render::Atmosphere::fog_turbulence(f, {mid.x * 0.7, mid.y * 0.7, mid.z * 0.7});
+    EXPECT_NEAR(x, std::exp(-w * (1 - k * std::min(1.0, t)) / 4), 1e-12);
+    if (t > 0) ++thinner;
+  }
+  EXPECT_GT(thinner, 40);
+  // A ray that misses is not thinned: k is 0 there.
+  math::Ray miss{{0, 0, 0}, {0, 0, 1}};
+  EXPECT_EQ(render::Atmosphere::fog_transmittance(f, miss, render::kMissDepth),
+            std::exp(-render::kMissDepth / 4));
+}

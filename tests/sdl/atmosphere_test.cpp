@@ -45,7 +45,7 @@ TEST(Fog, EveryItemIsKept) {
   expect_near(f.up, Vec3(-1, 0, 0));  // y turned 90 degrees about z
   expect_near(f.transform.vector(Vec3(1, 0, 0)), Vec3(0, 1, 0));
   EXPECT_EQ(f.where.line, 1);
-  EXPECT_TRUE(noted(s, "fog turbulence (drawn without it)"));
+  EXPECT_TRUE(s.unsupported.empty());  // turbulence is drawn
 }
 
 TEST(Fog, DefaultsAreThoseOfTheManual) {
@@ -58,6 +58,16 @@ TEST(Fog, DefaultsAreThoseOfTheManual) {
   EXPECT_EQ(f.lambda, 2);
   EXPECT_EQ(f.up, Vec3(0, 1, 0));
   EXPECT_TRUE(s.unsupported.empty());  // a plain fog is drawn
+}
+
+TEST(Fog, ABareFloatIsTheDistanceWithAWarning) {
+  std::string warnings;
+  auto s = parse_string("fog { 150 rgb 1 fog_type 3 }\n", "a.pov", options(nullptr, &warnings));
+  EXPECT_EQ(s.fogs.at(0)->distance, 150);
+  EXPECT_NE(warnings.find("a.pov:1:7: warning: should use the distance keyword"), std::string::npos)
+      << warnings;
+  EXPECT_NE(warnings.find("a.pov:1:26: warning: unknown fog type 3"), std::string::npos)
+      << warnings;
 }
 
 TEST(Fog, UpWrittenAfterATransformIsNotTurned) {
