@@ -157,7 +157,6 @@ void TextureParser::body(const Token& open, std::shared_ptr<scene::Texture>& tex
           continue;
         case Kw::k_uv_mapping:
           uv_mapping = true;
-          if (patterned) pattern_of_texture(*tex).uv_mapping = true;
           continue;
         case Kw::k_tiles:
           in_.note_unsupported(t, "texture pattern 'tiles'");
@@ -202,6 +201,7 @@ void TextureParser::body(const Token& open, std::shared_ptr<scene::Texture>& tex
     p->uv_mapping = true;
     tex->pigment = p;
   }
+  if (uv_mapping && tex->pattern) pattern_of_texture(*tex).uv_mapping = true;
   current_ = outer;
   pattern_ = std::move(outer_pattern);
 }

@@ -32,6 +32,16 @@ TEST(TexturePatterns, CheckerOfTextures) {
   EXPECT_EQ(t.entries[0]->pigment->transform.point({1, 1, 1}), scene::Vec3(2, 2, 2));
 }
 
+TEST(TexturePatterns, UvMappingAppliesToThePattern) {
+  auto s = parse(
+      "sphere { 0, 1 texture { uv_mapping checker texture { pigment { rgb x } } texture { "
+      "pigment { rgb y } } } }\n"
+      "sphere { 0, 1 texture { checker texture { pigment { rgb x } } texture { pigment { rgb y "
+      "} } } }\n");
+  EXPECT_TRUE(s.objects[0]->texture->pattern->uv_mapping);
+  EXPECT_FALSE(s.objects[1]->texture->pattern->uv_mapping);
+}
+
 TEST(TexturePatterns, TextureMapWithModifiers) {
   auto s = parse(
       "#declare TM = texture_map { [0 pigment { rgb 0 }] [1 pigment { rgb 1 }] }\n"
