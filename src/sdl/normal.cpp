@@ -39,7 +39,8 @@ void NormalParser::amount_after_pattern(scene::Normal& n) {
 void NormalParser::body(const Token& open, scene::Normal& n, Sym close) {
   scene::Normal* outer = current_;
   current_ = &n;
-  take_value(in_, ValueType::Normal, n);
+  // normal { N 0.5 }: an identifier may be followed by a new amount, as a pattern is.
+  if (take_value(in_, ValueType::Normal, n)) amount_after_pattern(n);
   n.where = in_.where(open);
   for (;;) {
     Token t = in_.next();

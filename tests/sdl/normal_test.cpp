@@ -127,7 +127,8 @@ TEST(Normal, IdentifiersAndMapValues) {
       "sphere { 0, 1 normal { wood slope_map { SM } } }\n"
       "sphere { 0, 1 normal { A[1] } }\n"
       "sphere { 0, 1 texture { P N F } }\n"
-      "sphere { 0, 1 normal { bozo normal_map { MA[1] } } }\n");
+      "sphere { 0, 1 normal { bozo normal_map { MA[1] } } }\n"
+      "sphere { 0, 1 normal { N 0.9 } }\n");
   const auto& a = normal_of(s, 0);
   EXPECT_EQ(a.pattern, PatternKind::Bumps);
   EXPECT_DOUBLE_EQ(a.amount, 0.3);
@@ -144,6 +145,8 @@ TEST(Normal, IdentifiersAndMapValues) {
   const auto& from_array = normal_of(s, 5);
   ASSERT_EQ(from_array.normal_map.size(), 2u);
   EXPECT_EQ(from_array.normal_map[1].normal->pattern, PatternKind::Waves);
+  EXPECT_EQ(normal_of(s, 6).pattern, PatternKind::Bumps);
+  EXPECT_DOUBLE_EQ(normal_of(s, 6).amount, 0.9);
 }
 
 TEST(Normal, EveryPlaceKeepsIt) {
