@@ -118,8 +118,11 @@ void NormalParser::normal_map(const Token& open, scene::Normal& n) {
   NestGuard guard(in_, open);  // maps nest through their entries' bodies
   in_.expect_lbrace("normal_map");
   n.normal_map.clear();
-  if (const Value* m = take_map_identifier(in_, ValueType::NormalMap))
+  if (const Value* m = take_map_identifier(in_, ValueType::NormalMap)) {
     n.normal_map = m->get<scene::Normal>()->normal_map;
+    in_.expect_rbrace(open);  // POV-Ray takes no entries after the identifier
+    return;
+  }
   for (;;) {
     Token t = in_.next();
     if (t.is(Sym::RBrace)) break;
@@ -140,8 +143,11 @@ void NormalParser::normal_map(const Token& open, scene::Normal& n) {
 void NormalParser::slope_map(const Token& open, scene::Normal& n) {
   in_.expect_lbrace("slope_map");
   n.slope_map.clear();
-  if (const Value* m = take_map_identifier(in_, ValueType::SlopeMap))
+  if (const Value* m = take_map_identifier(in_, ValueType::SlopeMap)) {
     n.slope_map = m->get<scene::Normal>()->slope_map;
+    in_.expect_rbrace(open);  // POV-Ray takes no entries after the identifier
+    return;
+  }
   for (;;) {
     Token t = in_.next();
     if (t.is(Sym::RBrace)) break;

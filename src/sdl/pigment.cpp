@@ -153,8 +153,11 @@ void PigmentParser::pigment_map(const Token& open, scene::Pigment& p) {
   NestGuard guard(in_, open);  // maps nest through their entries' bodies
   in_.expect_lbrace("pigment_map");
   p.pigment_map.clear();
-  if (const Value* m = take_map_identifier(in_, ValueType::PigmentMap))
+  if (const Value* m = take_map_identifier(in_, ValueType::PigmentMap)) {
     p.pigment_map = m->get<scene::Pigment>()->pigment_map;
+    in_.expect_rbrace(open);  // POV-Ray takes no entries after the identifier
+    return;
+  }
   for (;;) {
     Token t = in_.next();
     if (t.is(Sym::RBrace)) break;

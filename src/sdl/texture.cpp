@@ -16,7 +16,6 @@ scene::Finish::Irid parse_irid(Interpreter& in, const Token& kw) {
     Token t = in.next();
     if (t.is(Sym::RBrace)) break;
     if (t.kind == Tok::End) in.fail_unclosed(kw);
-    if (t.is(Sym::Comma)) continue;
     if (t.is(Kw::k_thickness))
       irid.thickness = in.parse_float();
     else if (t.is(Kw::k_turbulence))
@@ -267,8 +266,11 @@ void TextureParser::texture_map(const Token& open, scene::Texture& tex) {
   NestGuard guard(in_, open);  // maps nest through their entries' bodies
   in_.expect_lbrace("texture_map");
   tex.texture_map.clear();
-  if (const Value* m = take_map_identifier(in_, ValueType::TextureMap))
+  if (const Value* m = take_map_identifier(in_, ValueType::TextureMap)) {
     tex.texture_map = m->get<scene::Texture>()->texture_map;
+    in_.expect_rbrace(open);  // POV-Ray takes no entries after the identifier
+    return;
+  }
   for (;;) {
     Token t = in_.next();
     if (t.is(Sym::RBrace)) break;

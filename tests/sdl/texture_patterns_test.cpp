@@ -220,6 +220,11 @@ TEST(TexturePatterns, Errors) {
   expect_error("sphere { 0, 1 texture { material_map { png \"bumpmap_.png\" } } }", "1:25",
                "at least one texture");
   expect_error("sphere { 0, 1 finish { irid { 0.3 frob } } }", "1:35", "thickness");
+  expect_error("sphere { 0, 1 finish { irid { 0.3, thickness 0.2 } } }", "1:34", "thickness");
+  expect_error(
+      "#declare PM = pigment_map { [0 rgb 1] }\n"
+      "sphere { 0, 1 pigment { gradient x pigment_map { PM [1 rgb 0] } } }",
+      "2:53", "'}'");
   expect_error("sphere { 0, 1 finish { subsurface { 0.3 } } }", "1:37", "translucency");
   expect_error("sphere { 0, 1 texture { pigment { rgb 1 } turbulence 0.5 } }", "1:43",
                "expected pigment");
