@@ -112,7 +112,9 @@ struct Texture {
   NormalPtr normal;    // null: the surface's own normal
   std::shared_ptr<const Finish> finish;  // null: the default finish
   // A patterned texture (texture { checker T1 T2 }, texture_map, material_map): `pattern` picks
-  // among `entries` or `texture_map`, and pigment, normal and finish are unused.
+  // among `entries` or `texture_map`, and pigment, normal and finish are unused. material_map is
+  // an ImageMap pattern whose entries are its textures in order; tiles { } is a Checker whose two
+  // entries may be layered. An entry not written is null.
   std::shared_ptr<const Pattern> pattern;
   std::vector<TexturePtr> entries;
   std::vector<TextureMapEntry> texture_map;
