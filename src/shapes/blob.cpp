@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "shapes/polynomial.h"
+#include "shapes/small_roots.h"
 #include "shapes/transformed.h"
 
 namespace strale::shapes {
@@ -250,7 +250,7 @@ void Blob::crossings(const Ray& world, double tmin, double tmax, F&& f) const {
     if (!(a < b)) continue;
     // The summed quartic about the piece's start (small s keeps the coefficients tame).
     Vec3 o = ray.at(a);
-    std::vector<double> p(5, 0.0);
+    double p[5] = {0, 0, 0, 0, 0};
     for (int s : active) {
       const Comp& c = comps_[size_t(list[size_t(s)].comp)];
       double q[3];
@@ -265,8 +265,10 @@ void Blob::crossings(const Ray& world, double tmin, double tmax, F&& f) const {
       p[4] += k * (u2 * u2);
     }
     p[0] -= threshold_;
-    for (double s : real_roots(std::move(p), 0, b - a)) {
-      double t = (a + s) / dlen;
+    double r[kMaxSmallDegree];
+    int nr = small_real_roots(p, 4, 0, b - a, r);
+    for (int i = 0; i < nr; ++i) {
+      double t = (a + r[i]) / dlen;
       if (t > tmin && t < tmax && !f(t)) {
         all.swap(list);
         return;

@@ -3,18 +3,18 @@
 #include <algorithm>
 #include <cmath>
 
-#include "shapes/polynomial.h"
+#include "shapes/shape.h"
+#include "shapes/small_roots.h"
 
 namespace strale::shapes {
 
 namespace {
 
-// Product of two coefficient lists (ascending powers).
-std::vector<double> mul(const std::vector<double>& a, const std::vector<double>& b) {
-  std::vector<double> r(a.size() + b.size() - 1, 0.0);
-  for (size_t i = 0; i < a.size(); ++i)
-    for (size_t j = 0; j < b.size(); ++j) r[i + j] += a[i] * b[j];
-  return r;
+// The square of a cubic's coefficients (ascending powers): degree 6.
+void square(const double (&a)[4], double (&r)[7]) {
+  for (double& v : r) v = 0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) r[i + j] += a[i] * a[j];
 }
 
 }  // namespace
@@ -74,10 +74,12 @@ void Lathe::hits(const Ray& ray, double tmin, double tmax, std::vector<Hit>& out
     const Segment2& seg = segs_[i];
     double s0 = tmin, s1 = tmax;
     if (!boxes_[i].intersect(o, inv, s0, s1)) continue;
-    std::vector<double> ys(seg.y, seg.y + 4), rs(seg.x, seg.x + 4);
+    double u[4] = {seg.y[0] - o.y, seg.y[1], seg.y[2], seg.y[3]};
+    double roots[kMaxSmallDegree + 1];
     if (level) {
-      ys[0] -= o.y;
-      for (double s : real_roots(ys, 0, 1)) {
+      int nr = small_real_roots(u, 3, 0, 1, roots);
+      for (int i = 0; i < nr; ++i) {
+        double s = roots[i];
         double r = seg.at(s).x;
         double t0, t1;
         int n = solve_half_quadratic(A, 0.5 * B, C - r * r, t0, t1);
@@ -89,17 +91,16 @@ void Lathe::hits(const Ray& ray, double tmin, double tmax, std::vector<Hit>& out
       continue;
     }
     // With u = y(s) - oy: A u^2 + B dy u + (C - r(s)^2) dy^2 = 0, degree 6 in s.
-    std::vector<double> u = ys;
-    u[0] -= o.y;
-    std::vector<double> poly = mul(u, u);
-    for (double& c : poly) c *= A;
-    for (size_t k = 0; k < u.size(); ++k) poly[k] += B * d.y * u[k];
-    std::vector<double> r2 = mul(rs, rs);
+    double poly[7], r2[7];
+    square(u, poly);
+    square(seg.x, r2);
+    for (int k = 0; k < 7; ++k) poly[k] = A * poly[k] - r2[k] * d.y * d.y;
+    for (int k = 0; k < 4; ++k) poly[k] += B * d.y * u[k];
     poly[0] += C * d.y * d.y;
-    for (size_t k = 0; k < r2.size(); ++k) poly[k] -= r2[k] * d.y * d.y;
-    std::vector<double> roots = real_roots(poly, 0, 1);
-    if (poly[0] == 0) roots.push_back(0);
-    for (double s : roots) {
+    int nr = small_real_roots(poly, 6, 0, 1, roots);
+    if (poly[0] == 0) roots[nr++] = 0;
+    for (int i = 0; i < nr; ++i) {
+      double s = roots[i];
       double t = (seg.at(s).y - o.y) / d.y;
       if (t > tmin && t < tmax) out.push_back(make_hit(ray, t, seg, s));
     }

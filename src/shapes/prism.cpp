@@ -3,18 +3,18 @@
 #include <algorithm>
 #include <cmath>
 
-#include "shapes/polynomial.h"
+#include "shapes/small_roots.h"
 
 namespace strale::shapes {
 
 namespace {
 
 // The roots of c[0] + c[1] s + c[2] s^2 + c[3] s^3 in [0, 1) (0 itself counts, 1 belongs to
-// the next segment).
-std::vector<double> unit_roots(const double (&c)[4]) {
-  std::vector<double> r = real_roots({c[0], c[1], c[2], c[3]}, 0, 1);
-  if (c[0] == 0) r.insert(r.begin(), 0.0);
-  return r;
+// the next segment), into out; returns their count.
+int unit_roots(const double (&c)[4], double* out) {
+  int n = 0;
+  if (c[0] == 0) out[n++] = 0;
+  return n + small_real_roots(c, 3, 0, 1, out + n);
 }
 
 }  // namespace
@@ -46,8 +46,10 @@ bool Prism::inside_outline(double x, double z) const {
   int crossings = 0;
   for (const Segment2& s : segs_) {
     double c[4] = {s.y[0] - z, s.y[1], s.y[2], s.y[3]};
-    for (double r : unit_roots(c))
-      if (s.at(r).x > x) ++crossings;
+    double r[kMaxSmallDegree + 1];
+    int nr = unit_roots(c, r);
+    for (int i = 0; i < nr; ++i)
+      if (s.at(r[i]).x > x) ++crossings;
   }
   return crossings % 2 == 1;
 }
@@ -113,7 +115,10 @@ void Prism::hits(const Ray& ray, double tmin, double tmax, std::vector<Hit>& out
       for (int k = 0; k < 4; ++k) c[k] = s.x[k] * kx + s.y[k] * kz;
       c[0] += o.x * d.z - o.z * d.x;
     }
-    for (double r : unit_roots(c)) {
+    double roots[kMaxSmallDegree + 1];
+    int nr = unit_roots(c, roots);
+    for (int i = 0; i < nr; ++i) {
+      double r = roots[i];
       Vec2 q = s.at(r), tg = s.tangent(r);
       double t;
       if (!conic_) {

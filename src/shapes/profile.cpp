@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "shapes/polynomial.h"
+#include "shapes/small_roots.h"
 
 namespace strale::shapes {
 
@@ -63,10 +63,12 @@ bool inside_curves(const std::vector<Segment2>& segs, double x, double y) {
   int crossings = 0;
   for (const Segment2& s : segs) {
     // Roots of y(s) = y in [0, 1): 1 belongs to the next segment.
-    std::vector<double> r = real_roots({s.y[0] - y, s.y[1], s.y[2], s.y[3]}, 0, 1);
-    if (s.y[0] == y) r.push_back(0);
-    for (double u : r)
-      if (s.at(u).x > x) ++crossings;
+    const double c[4] = {s.y[0] - y, s.y[1], s.y[2], s.y[3]};
+    double r[kMaxSmallDegree + 1];
+    int n = small_real_roots(c, 3, 0, 1, r);
+    if (s.y[0] == y) r[n++] = 0;
+    for (int i = 0; i < n; ++i)
+      if (s.at(r[i]).x > x) ++crossings;
   }
   return crossings % 2 == 1;
 }

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "shapes/polynomial.h"
+#include "shapes/small_roots.h"
 
 namespace strale::shapes {
 
@@ -111,9 +111,11 @@ void Sor::hits(const Ray& ray, double tmin, double tmax, std::vector<Hit>& out) 
     double w0 = cubic(s.w, y), w1 = s.w[1] + y * (2 * s.w[2] + 3 * s.w[3] * y),
            w2 = s.w[2] + 3 * s.w[3] * y, w3 = s.w[3];
     double dy = d.y;
-    std::vector<double> poly{Cq - w0, Bq - w1 * dy, A - w2 * dy * dy, -w3 * dy * dy * dy};
-    for (double tp : real_roots(poly, 0, hi - lo)) {
-      double t = lo + tp;
+    const double poly[4] = {Cq - w0, Bq - w1 * dy, A - w2 * dy * dy, -w3 * dy * dy * dy};
+    double roots[kMaxSmallDegree];
+    int nr = small_real_roots(poly, 3, 0, hi - lo, roots);
+    for (int i = 0; i < nr; ++i) {
+      double t = lo + roots[i];
       Vec3 p = ray.at(t);
       double dw = s.w[1] + p.y * (2 * s.w[2] + 3 * s.w[3] * p.y);
       Vec3 n{2 * p.x, -dw, 2 * p.z};

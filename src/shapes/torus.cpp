@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "shapes/polynomial.h"
+#include "shapes/small_roots.h"
 
 namespace strale::shapes {
 
@@ -54,12 +54,13 @@ int Torus::roots(const Ray& ray, double tmin, double tmax, double (&out)[4]) con
   double dxz = d.x * d.x + d.z * d.z, bxz = 2 * (o.x * d.x + o.z * d.z),
          cxz = o.x * o.x + o.z * o.z;
   // (s^2 + b s + k)^2 - 4 R^2 (dxz s^2 + bxz s + cxz)
-  std::vector<double> poly{k * k - 4 * R2 * cxz, 2 * b * k - 4 * R2 * bxz,
-                           b * b + 2 * k - 4 * R2 * dxz, 2 * b, 1};
-  std::vector<double> r = real_roots(std::move(poly), lo - base, hi - base);
+  const double poly[5] = {k * k - 4 * R2 * cxz, 2 * b * k - 4 * R2 * bxz,
+                          b * b + 2 * k - 4 * R2 * dxz, 2 * b, 1};
+  double r[kMaxSmallDegree];
+  int nr = small_real_roots(poly, 4, lo - base, hi - base, r);
   int n = 0;
-  for (double s : r) {
-    double t = (s + base) / dlen;
+  for (int i = 0; i < nr; ++i) {
+    double t = (r[i] + base) / dlen;
     if (t > tmin && t < tmax && n < 4) out[n++] = t;
   }
   return n;
