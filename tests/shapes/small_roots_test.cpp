@@ -1,0 +1,62 @@
+// small_real_roots: roots of products of known linear factors, interval ends, a negligible
+// leading coefficient, and agreement with polynomial.h's real_roots on random polynomials.
+#include "shapes/small_roots.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "oracle.h"
+#include "shapes/polynomial.h"
+
+namespace strale::shapes {
+namespace {
+
+// Coefficients (ascending) of prod (t - r_i).
+std::vector<double> from_roots(const std::vector<double>& roots) {
+  std::vector<double> c{1};
+  for (double r : roots) {
+    std::vector<double> n(c.size() + 1, 0.0);
+    for (size_t k = 0; k < c.size(); ++k) {
+      n[k + 1] += c[k];
+      n[k] -= r * c[k];
+    }
+    c = n;
+  }
+  return c;
+}
+
+TEST(SmallRoots, KnownFactors) {
+  std::vector<double> want = {-2.5, -1, 0.25, 1, 3, 7};
+  auto c = from_roots(want);
+  double out[kMaxSmallDegree];
+  ASSERT_EQ(small_real_roots(c.data(), 6, -10, 10, out), 6);
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(out[i], want[i], 1e-10);
+  // Only those inside the interval, ascending.
+  ASSERT_EQ(small_real_roots(c.data(), 6, 0, 5, out), 3);
+  EXPECT_NEAR(out[0], 0.25, 1e-12);
+  EXPECT_NEAR(out[2], 3, 1e-12);
+  // A quadratic without real roots, and a leading coefficient far below the rest.
+  const double none[3] = {1, 0, 1};
+  EXPECT_EQ(small_real_roots(none, 2, -10, 10, out), 0);
+  const double lin[3] = {-2, 1, 1e-20};
+  ASSERT_EQ(small_real_roots(lin, 2, -10, 10, out), 1);
+  EXPECT_NEAR(out[0], 2, 1e-12);
+}
+
+TEST(SmallRoots, AgreesWithRealRoots) {
+  test::Lcg rng;
+  for (int i = 0; i < 2000; ++i) {
+    int n = 1 + i % kMaxSmallDegree;
+    std::vector<double> c(size_t(n + 1));
+    for (double& v : c) v = rng.in(-2, 2);
+    double out[kMaxSmallDegree];
+    int got = small_real_roots(c.data(), n, -3, 3, out);
+    std::vector<double> want = real_roots(c, -3, 3);
+    ASSERT_EQ(got, int(want.size())) << "polynomial " << i;
+    for (int k = 0; k < got; ++k) EXPECT_NEAR(out[k], want[size_t(k)], 1e-9);
+  }
+}
+
+}  // namespace
+}  // namespace strale::shapes
