@@ -52,8 +52,6 @@ const char* value_type_name(ValueType t) {
       return "material";
     case ValueType::Array:
       return "array";
-    case ValueType::Opaque:
-      return "not yet supported";
     case ValueType::Curve:
       return "curve";
     case ValueType::File:
@@ -587,17 +585,6 @@ Value Interpreter::parse_rvalue() {
     unget();
   }
   return parse_expression();
-}
-
-// A block of a kind not kept yet: parsed structurally and recorded; the value names its kind.
-Value Interpreter::parse_opaque(const Token& t) {
-  std::string kind(keyword_name(t.kw()));
-  if (Token open = next(); !open.is(Sym::LBrace))
-    fail(open, "expected '{' after " + kind + ", found " + describe(open));
-  skip_block(t, kind);
-  Value v = Value::string(kind);
-  v.type = ValueType::Opaque;
-  return v;
 }
 
 // function [(a, b, ...)] { body }: compiled now (function_compiler.cpp); pattern, pigment,

@@ -151,7 +151,6 @@ class Interpreter {
   std::shared_ptr<const scene::Interior> parse_interior(const Token& open);
   std::shared_ptr<const MaterialValue> parse_material(const Token& open);
   void skip_block(const Token& open, const std::string& what);  // records an unsupported feature
-  Value parse_opaque(const Token& kw);  // expression.cpp: a block of a kind not kept yet
   // Textures and media (normal.cpp, density.cpp, media.cpp, texture.cpp).
   scene::NormalPtr parse_normal(const Token& open);
   scene::DensityPtr parse_density(const Token& open);

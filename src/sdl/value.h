@@ -36,7 +36,6 @@ enum class ValueType : uint8_t {
   Material,
   Array,
   Curve,   // nurbs_curve { }, bspline_curve { }, ... (Strale)
-  Opaque,  // a declared feature not handled yet; ref holds its kind
   Normal,
   Media,
   Density,
