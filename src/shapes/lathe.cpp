@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "shapes/shape.h"
 #include "shapes/small_roots.h"
@@ -39,7 +40,8 @@ bool Lathe::contains(const Vec3& p) const {
   return inside_curves(segs_, std::sqrt(p.x * p.x + p.z * p.z), p.y);
 }
 
-Hit Lathe::make_hit(const Ray& ray, double t, const Segment2& seg, double s) const {
+Hit Lathe::make_hit(const Ray& ray, double t, size_t segment, double s) const {
+  const Segment2& seg = segs_[segment];
   Hit h;
   h.t = t;
   h.shape = this;
@@ -56,6 +58,8 @@ Hit Lathe::make_hit(const Ray& ray, double t, const Segment2& seg, double s) con
   Vec3 q = p + n * (1e-7 * size_);
   if (inside_curves(segs_, std::sqrt(q.x * q.x + q.z * q.z), q.y)) n = -n;
   h.normal = n;
+  double u = std::atan2(p.z, p.x) / (2 * std::numbers::pi);
+  h.uv = {u < 0 ? u + 1 : u, (double(segment) + s) / double(segs_.size())};
   return h;
 }
 
@@ -78,14 +82,14 @@ void Lathe::hits(const Ray& ray, double tmin, double tmax, std::vector<Hit>& out
     double roots[kMaxSmallDegree + 1];
     if (level) {
       int nr = small_real_roots(u, 3, 0, 1, roots);
-      for (int i = 0; i < nr; ++i) {
-        double s = roots[i];
+      for (int j = 0; j < nr; ++j) {
+        double s = roots[j];
         double r = seg.at(s).x;
         double t0, t1;
         int n = solve_half_quadratic(A, 0.5 * B, C - r * r, t0, t1);
         for (int k = 0; k < n; ++k) {
           double t = k ? t1 : t0;
-          if (t > tmin && t < tmax) out.push_back(make_hit(ray, t, seg, s));
+          if (t > tmin && t < tmax) out.push_back(make_hit(ray, t, i, s));
         }
       }
       continue;
@@ -99,10 +103,10 @@ void Lathe::hits(const Ray& ray, double tmin, double tmax, std::vector<Hit>& out
     poly[0] += C * d.y * d.y;
     int nr = small_real_roots(poly, 6, 0, 1, roots);
     if (poly[0] == 0) roots[nr++] = 0;
-    for (int i = 0; i < nr; ++i) {
-      double s = roots[i];
+    for (int j = 0; j < nr; ++j) {
+      double s = roots[j];
       double t = (seg.at(s).y - o.y) / d.y;
-      if (t > tmin && t < tmax) out.push_back(make_hit(ray, t, seg, s));
+      if (t > tmin && t < tmax) out.push_back(make_hit(ray, t, i, s));
     }
   }
 }

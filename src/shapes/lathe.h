@@ -19,13 +19,15 @@ class Lathe final : public Shape {
   bool intersect(const Ray& ray, double tmin, double tmax, Hit& hit) const override;
   void intersect_all(const Ray& ray, double tmin, std::vector<Hit>& out) const override;
   BBox bounds() const override { return bounds_; }
+  // POV-Ray 3.7's (measured): u around y from +x towards +z, v = (segment + s) / segments.
+  Vec2 surface_uv(const Vec3&, const Vec3&, const Hit& hit) const override { return hit.uv; }
 
  protected:
   bool contains(const Vec3& p) const override;
 
  private:
   void hits(const Ray& ray, double tmin, double tmax, std::vector<Hit>& out) const;
-  Hit make_hit(const Ray& ray, double t, const Segment2& seg, double s) const;
+  Hit make_hit(const Ray& ray, double t, size_t segment, double s) const;
 
   std::vector<Segment2> segs_;
   std::vector<BBox> boxes_;  // of each segment's surface, to skip the ones a ray misses

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "shapes/small_roots.h"
 
@@ -84,15 +85,19 @@ void Sor::hits(const Ray& ray, double tmin, double tmax, std::vector<Hit>& out) 
   BBox box{bounds_.lo - pad, bounds_.hi + pad};
   if (!box.intersect(ray.origin, inv, b0, b1)) return;
   const Vec3 &o = ray.origin, &d = ray.direction;
-  auto push = [&](double t, const Vec3& n) {
+  auto push = [&](double t, const Vec3& n, double v) {
     Hit h;
     h.t = t;
     h.normal = n;
     h.shape = this;
+    Vec3 p = ray.at(t);
+    double u = std::atan2(p.z, p.x) / (2 * std::numbers::pi);
+    h.uv = {u < 0 ? u + 1 : u, v};
     out.push_back(h);
   };
   double A = d.x * d.x + d.z * d.z;
-  for (const Segment& s : segs_) {
+  for (size_t si = 0; si < segs_.size(); ++si) {
+    const Segment& s = segs_[si];
     // The t range where the ray is within the segment's heights.
     double lo = std::max(tmin, b0), hi = std::min(tmax, b1);
     if (d.y != 0) {
@@ -120,7 +125,8 @@ void Sor::hits(const Ray& ray, double tmin, double tmax, std::vector<Hit>& out) 
       double dw = s.w[1] + p.y * (2 * s.w[2] + 3 * s.w[3] * p.y);
       Vec3 n{2 * p.x, -dw, 2 * p.z};
       double len = length(n);
-      push(t, len > 0 ? n / len : Vec3(0, 1, 0));
+      double v = (double(si) + (p.y - s.y0) / (s.y1 - s.y0)) / double(segs_.size());
+      push(t, len > 0 ? n / len : Vec3(0, 1, 0), v);
     }
   }
   if (!open_ && d.y != 0) {
@@ -129,7 +135,7 @@ void Sor::hits(const Ray& ray, double tmin, double tmax, std::vector<Hit>& out) 
       double t = (y - o.y) / d.y;
       if (!(t > tmin && t < tmax)) continue;
       Vec3 p = ray.at(t);
-      if (p.x * p.x + p.z * p.z < r2) push(t, Vec3(0, k ? 1 : -1, 0));
+      if (p.x * p.x + p.z * p.z < r2) push(t, Vec3(0, k ? 1 : -1, 0), k ? 1.0 : 0.0);
     }
   }
 }

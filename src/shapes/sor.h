@@ -19,6 +19,9 @@ class Sor final : public Shape {
   bool intersect(const Ray& ray, double tmin, double tmax, Hit& hit) const override;
   void intersect_all(const Ray& ray, double tmin, std::vector<Hit>& out) const override;
   BBox bounds() const override { return bounds_; }
+  // POV-Ray 3.7's (measured): u around y from +x towards +z, v = (segment + s) / segments with
+  // s linear in the height; the caps take v = 0 and 1.
+  Vec2 surface_uv(const Vec3&, const Vec3&, const Hit& hit) const override { return hit.uv; }
   // r^2 at height y (0 outside the heights).
   double radius2(double y) const;
 

@@ -115,5 +115,19 @@ TEST(Lathe, RandomRaysAgainstSampling) {
   }
 }
 
+TEST(Lathe, UvAroundAndAlongTheProfile) {
+  // As measured on POV-Ray 3.7: u around y from +x towards +z, v = (segment + s) / segments.
+  Lathe l(open_profile(ProfileKind::Linear, {{1, 0}, {1, 1}, {1, 1.5}, {1, 3}}));
+  Hit h;
+  ASSERT_TRUE(l.intersect({{0, 0.5, -5}, {0, 0, 1}}, kMinT, BBox::kInf, h));  // -z, segment 0
+  Vec2 uv = l.surface_uv({}, {}, h);
+  EXPECT_NEAR(uv.x, 0.75, 1e-12);
+  EXPECT_NEAR(uv.y, 0.5 / 3, 1e-12);
+  ASSERT_TRUE(l.intersect({{-5, 2.7, 0}, {1, 0, 0}}, kMinT, BBox::kInf, h));  // -x, segment 2
+  uv = l.surface_uv({}, {}, h);
+  EXPECT_NEAR(uv.x, 0.5, 1e-12);
+  EXPECT_NEAR(uv.y, (2 + 0.8) / 3, 1e-12);
+}
+
 }  // namespace
 }  // namespace strale::shapes

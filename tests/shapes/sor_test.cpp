@@ -75,5 +75,19 @@ TEST(Sor, RandomRaysAgainstSampling) {
   EXPECT_GT(total, 150);
 }
 
+TEST(Sor, UvAroundAndAlongTheHeights) {
+  // As measured on POV-Ray 3.7: v = (segment + s) / segments, s linear in the height.
+  Sor s({{1, -1}, {1, 0}, {1, 0.5}, {1, 2}, {1, 3}}, false);
+  Hit h;
+  ASSERT_TRUE(s.intersect({{0, 0.3, -5}, {0, 0, 1}}, kMinT, BBox::kInf, h));
+  Vec2 uv = s.surface_uv({}, {}, h);
+  EXPECT_NEAR(uv.x, 0.75, 1e-12);
+  EXPECT_NEAR(uv.y, 0.3, 1e-9);
+  ASSERT_TRUE(s.intersect({{5, 1.7, 0}, {-1, 0, 0}}, kMinT, BBox::kInf, h));
+  uv = s.surface_uv({}, {}, h);
+  EXPECT_NEAR(uv.x, 0, 1e-12);
+  EXPECT_NEAR(uv.y, (1 + 1.2 / 1.5) / 2, 1e-9);
+}
+
 }  // namespace
 }  // namespace strale::shapes
