@@ -1,5 +1,6 @@
 // fog { }, rainbow { } and sky_sphere { } with POV-Ray 3.7's items, kept whole in the scene.
 #include "sdl/interpreter.h"
+#include "sdl/pattern_grammar.h"
 
 namespace strale::sdl {
 
@@ -25,21 +26,7 @@ bool starts_color(Interpreter& in, const Token& t) {
     Value* v = in.lookup(t.index);
     return v && v->type == ValueType::Color;
   }
-  switch (t.kind == Tok::Keyword ? t.kw() : Kw::count_) {
-    case Kw::k_color:
-    case Kw::k_colour:
-    case Kw::k_rgb:
-    case Kw::k_rgbf:
-    case Kw::k_rgbt:
-    case Kw::k_rgbft:
-    case Kw::k_srgb:
-    case Kw::k_srgbf:
-    case Kw::k_srgbt:
-    case Kw::k_srgbft:
-      return true;
-    default:
-      return false;
-  }
+  return t.kind == Tok::Keyword && is_color_keyword(t.kw());
 }
 
 int parse_int(Interpreter& in) {

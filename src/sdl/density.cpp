@@ -61,37 +61,20 @@ void DensityParser::body(const Token& open, scene::Density& d, Sym close) {
 
 // Up to `count` density { } blocks (POV-Ray takes no bare colours here), commas optional.
 void DensityParser::list(PatternKind, int count) {
-  scene::Density& d = *current_;
-  d.entries.assign(count, nullptr);
-  for (int i = 0; i < count; ++i) {
-    if (i > 0) in_.accept(Sym::Comma);
-    Token e = in_.peek();
-    if (!e.is(Kw::k_density)) break;
-    in_.next();
-    d.entries[i] = in_.parse_density(e);
-  }
+  parse_entry_blocks(in_, Kw::k_density, count, current_->entries,
+                     [&](const Token& e) { return in_.parse_density(e); });
 }
 
 // density_map { [value density body] ... }. POV-Ray 3.7 refuses a density_map identifier here
 // ("Must have at least one entry"), so an identifier is an error as any non-entry is.
 void DensityParser::density_map(const Token& open, scene::Density& d) {
   NestGuard guard(in_, open);  // maps nest through their entries' bodies
-  in_.expect_lbrace("density_map");
-  d.density_map.clear();
-  for (;;) {
-    Token t = in_.next();
-    if (t.is(Sym::RBrace)) break;
-    if (t.kind == Tok::End) in_.fail_unclosed(open);
-    if (!t.is(Sym::LBracket))
-      in_.fail(t, "expected '[' to start a density map entry, found " + in_.describe(t));
-    scene::DensityMapEntry e;
-    e.value = in_.starts_float(in_.peek()) ? in_.parse_float() : 1.0;
-    in_.accept(Sym::Comma);
-    auto entry = std::make_shared<scene::Density>();
-    body(t, *entry, Sym::RBracket);
-    e.density = entry;
-    d.density_map.push_back(e);
-  }
+  parse_map_block(in_, open, "density_map", ValueType::None, d, &scene::Density::density_map, true,
+                  [&](const Token& t, scene::DensityMapEntry& e) {
+                    auto entry = std::make_shared<scene::Density>();
+                    body(t, *entry, Sym::RBracket);
+                    e.density = entry;
+                  });
 }
 
 }  // namespace

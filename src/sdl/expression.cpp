@@ -415,6 +415,11 @@ scene::Color Interpreter::parse_color() {
   return c;
 }
 
+scene::Color Interpreter::parse_rgb() {
+  scene::Color c = parse_color();
+  return {c.r, c.g, c.b};
+}
+
 // Strings have no operators, so a string is read without looking past its end (an #include
 // name must not pull the next token from the including file).
 std::string Interpreter::parse_string() {

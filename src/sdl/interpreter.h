@@ -61,10 +61,10 @@ class Interpreter {
     unget();
     return t;
   }
-  bool accept_raw(Sym s);
+  bool accept_raw(Sym s);          // consume s only if it is literally next, running no directive
   const Token& peek_raw() const {  // the next token as written, running nothing
     return ungot_ ? last_ : files_[pos_.file].lexed.tokens[pos_.index];
-  }  // consume s only if it is literally next, running no directive
+  }
   bool accept(Sym s) {  // consume s if it comes next
     Token t = next();
     if (t.is(s)) return true;
@@ -127,6 +127,7 @@ class Interpreter {
   scene::Vec3 parse_vector();
   scene::Vec2 parse_vector2();
   scene::Color parse_color();
+  scene::Color parse_rgb();  // a colour whose filter and transmit POV-Ray drops (finish, media)
   std::string parse_string();
   bool parse_bool_optional();  // after a flag keyword: an optional boolean, true when absent
   double parse_float_optional(double absent);
@@ -167,7 +168,7 @@ class Interpreter {
   Value parse_light_mods(const Token& open, scene::Light light);
   std::shared_ptr<const CameraState> parse_camera(const Token& open);  // camera.cpp
   std::shared_ptr<const scene::MeshCamera> parse_mesh_camera(const Token& kw);
-  void parse_global_settings(const Token& open);                       // settings.cpp
+  void parse_global_settings(const Token& open);  // settings.cpp
   void note_unsupported(const Token& t, const std::string& what);
   // The file in the including file's folder, the scene's, the library paths, Strale's own;
   // guess_extension: also NAME.inc and NAME.pov when NAME has no extension (as #include does).

@@ -1,5 +1,6 @@
 // light_source: point, spot, cylinder and parallel lights, area lights, and their transforms.
 #include "sdl/interpreter.h"
+#include "sdl/pattern_grammar.h"
 #include "sdl/photons.h"
 
 namespace strale::sdl {
@@ -37,6 +38,11 @@ Value Interpreter::parse_light_mods(const Token& kw, scene::Light l) {
       continue;
     }
     if (t.kind != Tok::Keyword) fail(t, "expected a light source item, found " + describe(t));
+    if (is_color_keyword(t.kw())) {  // a new colour, any colour form
+      unget();
+      l.color = parse_color();
+      continue;
+    }
     switch (t.kw()) {
       case Kw::k_spotlight:
         l.kind = scene::LightKind::Spot;
@@ -96,16 +102,6 @@ Value Interpreter::parse_light_mods(const Token& kw, scene::Light l) {
         break;
       case Kw::k_shadowless:
         l.shadowless = true;
-        break;
-      case Kw::k_color:
-      case Kw::k_colour:
-      case Kw::k_rgb:
-      case Kw::k_rgbf:
-      case Kw::k_rgbt:
-      case Kw::k_rgbft:
-      case Kw::k_srgb:
-        unget();
-        l.color = parse_color();
         break;
       case Kw::k_looks_like: {
         expect_lbrace("looks_like");

@@ -54,7 +54,6 @@ scene::MediaPtr Interpreter::parse_media(const Token& kw) {
   auto m = std::make_shared<scene::Media>();
   take_value(*this, ValueType::Media, *m);
   m->where = where(kw);
-  auto rgb = [](const scene::Color& c) { return scene::Color{c.r, c.g, c.b}; };
   for (;;) {
     Token t = next();
     if (t.is(Sym::RBrace)) break;
@@ -109,10 +108,10 @@ scene::MediaPtr Interpreter::parse_media(const Token& kw) {
         m->aa_threshold = parse_float();
         break;
       case Kw::k_absorption:
-        m->absorption = rgb(parse_color());
+        m->absorption = parse_rgb();
         break;
       case Kw::k_emission:
-        m->emission = rgb(parse_color());
+        m->emission = parse_rgb();
         break;
       case Kw::k_scattering:
         parse_scattering(*this, t, *m);

@@ -102,67 +102,31 @@ void NormalParser::body(const Token& open, scene::Normal& n, Sym close) {
 
 // Up to `count` normal { } blocks, the comma between them optional; missing ones are flat.
 void NormalParser::list(PatternKind, int count) {
-  scene::Normal& n = *current_;
-  n.entries.assign(count, nullptr);
-  for (int i = 0; i < count; ++i) {
-    if (i > 0) in_.accept(Sym::Comma);
-    Token e = in_.peek();
-    if (!e.is(Kw::k_normal)) break;
-    in_.next();
-    n.entries[i] = in_.parse_normal(e);
-  }
+  parse_entry_blocks(in_, Kw::k_normal, count, current_->entries,
+                     [&](const Token& e) { return in_.parse_normal(e); });
 }
 
 // normal_map { [value normal body] ... } or { NormalMapIdentifier ... }.
 void NormalParser::normal_map(const Token& open, scene::Normal& n) {
   NestGuard guard(in_, open);  // maps nest through their entries' bodies
-  in_.expect_lbrace("normal_map");
-  n.normal_map.clear();
-  if (const Value* m = take_map_identifier(in_, ValueType::NormalMap)) {
-    n.normal_map = m->get<scene::Normal>()->normal_map;
-    in_.expect_rbrace(open);  // POV-Ray takes no entries after the identifier
-    return;
-  }
-  for (;;) {
-    Token t = in_.next();
-    if (t.is(Sym::RBrace)) break;
-    if (t.kind == Tok::End) in_.fail_unclosed(open);
-    if (!t.is(Sym::LBracket))
-      in_.fail(t, "expected '[' to start a normal map entry, found " + in_.describe(t));
-    scene::NormalMapEntry e;
-    e.value = in_.starts_float(in_.peek()) ? in_.parse_float() : 1.0;  // average: weight 1
-    in_.accept(Sym::Comma);
-    auto entry = std::make_shared<scene::Normal>();
-    body(t, *entry, Sym::RBracket);
-    e.normal = entry;
-    n.normal_map.push_back(e);
-  }
+  parse_map_block(in_, open, "normal_map", ValueType::NormalMap, n, &scene::Normal::normal_map,
+                  true, [&](const Token& t, scene::NormalMapEntry& e) {
+                    auto entry = std::make_shared<scene::Normal>();
+                    body(t, *entry, Sym::RBracket);
+                    e.normal = entry;
+                  });
 }
 
 // slope_map { [value <height, slope>] ... } or { SlopeMapIdentifier ... }.
 void NormalParser::slope_map(const Token& open, scene::Normal& n) {
-  in_.expect_lbrace("slope_map");
-  n.slope_map.clear();
-  if (const Value* m = take_map_identifier(in_, ValueType::SlopeMap)) {
-    n.slope_map = m->get<scene::Normal>()->slope_map;
-    in_.expect_rbrace(open);  // POV-Ray takes no entries after the identifier
-    return;
-  }
-  for (;;) {
-    Token t = in_.next();
-    if (t.is(Sym::RBrace)) break;
-    if (t.kind == Tok::End) in_.fail_unclosed(open);
-    if (!t.is(Sym::LBracket))
-      in_.fail(t, "expected '[' to start a slope map entry, found " + in_.describe(t));
-    scene::SlopeMapEntry e;
-    e.value = in_.parse_float();
-    in_.accept(Sym::Comma);
-    e.height_slope = in_.parse_vector2();
-    Token close = in_.next();
-    if (!close.is(Sym::RBracket))
-      in_.fail(close, "expected ']' to end the slope map entry, found " + in_.describe(close));
-    n.slope_map.push_back(e);
-  }
+  parse_map_block(
+      in_, open, "slope_map", ValueType::SlopeMap, n, &scene::Normal::slope_map, false,
+      [&](const Token&, scene::SlopeMapEntry& e) {
+        e.height_slope = in_.parse_vector2();
+        Token close = in_.next();
+        if (!close.is(Sym::RBracket))
+          in_.fail(close, "expected ']' to end the slope map entry, found " + in_.describe(close));
+      });
 }
 
 }  // namespace

@@ -154,6 +154,24 @@ std::string format_from_extension(const std::string& path) {
 
 }  // namespace
 
+bool is_color_keyword(Kw k) {
+  switch (k) {
+    case Kw::k_color:
+    case Kw::k_colour:
+    case Kw::k_rgb:
+    case Kw::k_rgbf:
+    case Kw::k_rgbt:
+    case Kw::k_rgbft:
+    case Kw::k_srgb:
+    case Kw::k_srgbf:
+    case Kw::k_srgbt:
+    case Kw::k_srgbft:
+      return true;
+    default:
+      return false;
+  }
+}
+
 bool is_color_start(Interpreter& in, const Token& t) {
   switch (t.kind) {
     case Tok::Number:
@@ -171,17 +189,8 @@ bool is_color_start(Interpreter& in, const Token& t) {
       return v && v->is_numeric();
     }
     case Tok::Keyword:
+      if (is_color_keyword(t.kw())) return true;
       switch (t.kw()) {
-        case Kw::k_color:
-        case Kw::k_colour:
-        case Kw::k_rgb:
-        case Kw::k_rgbf:
-        case Kw::k_rgbt:
-        case Kw::k_rgbft:
-        case Kw::k_srgb:
-        case Kw::k_srgbf:
-        case Kw::k_srgbt:
-        case Kw::k_srgbft:
         case Kw::k_red:
         case Kw::k_green:
         case Kw::k_blue:

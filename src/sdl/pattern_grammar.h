@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "sdl/interpreter.h"
 
@@ -53,6 +54,8 @@ class PatternGrammar {
   FindFile find_;
 };
 
+// Whether k starts a colour expression by itself: color, colour and the rgb/srgb family.
+bool is_color_keyword(Kw k);
 // Whether t begins a colour (a colour keyword, a number, a vector, a numeric identifier).
 bool is_color_start(Interpreter& in, const Token& t);
 // The pattern a keyword starts, if any.
@@ -65,6 +68,56 @@ void parse_pigment_body(Interpreter& in, const Token& open, scene::Pigment& p, S
 // A map identifier (pigment_map { PM }): the value's map if the next token names one of
 // `type`, read; else null.
 const Value* take_map_identifier(Interpreter& in, ValueType type);
+
+// A list pattern's entries (checker A, B): up to `count` blocks of keyword kw, each read by
+// parse(kw_token), the commas between them optional; missing ones stay null.
+template <class Ptr, class Parse>
+void parse_entry_blocks(Interpreter& in, Kw kw, int count, std::vector<Ptr>& entries, Parse parse) {
+  entries.assign(count, nullptr);
+  for (int i = 0; i < count; ++i) {
+    if (i > 0) in.accept(Sym::Comma);
+    Token e = in.peek();
+    if (!e.is(kw)) break;
+    in.next();
+    entries[i] = parse(e);
+  }
+}
+
+// A map block after its keyword `open` (pigment_map, normal_map, slope_map, texture_map,
+// density_map) into target.*member: `{ MapIdentifier }` when identifier is a map type and the
+// next token names one (POV-Ray takes no entries after it), else `{ [value ...] ... }`. A
+// weight may be left out (average's entries, POV-Ray's 1) when weight_optional; read_rest(t, e)
+// reads the rest of an entry after the value and its optional comma, up to and with the ']'
+// (t: the entry's '[').
+template <class Element, class Entry, class ReadRest>
+void parse_map_block(Interpreter& in, const Token& open, const char* keyword, ValueType identifier,
+                     Element& target, std::vector<Entry> Element::*member, bool weight_optional,
+                     ReadRest read_rest) {
+  in.expect_lbrace(keyword);
+  std::vector<Entry>& map = target.*member;
+  map.clear();
+  if (identifier != ValueType::None) {
+    if (const Value* m = take_map_identifier(in, identifier)) {
+      map = m->get<Element>().get()->*member;
+      in.expect_rbrace(open);
+      return;
+    }
+  }
+  std::string entry_name = keyword;  // "pigment_map" -> "pigment map" in the errors
+  std::replace(entry_name.begin(), entry_name.end(), '_', ' ');
+  for (;;) {
+    Token t = in.next();
+    if (t.is(Sym::RBrace)) break;
+    if (t.kind == Tok::End) in.fail_unclosed(open);
+    if (!t.is(Sym::LBracket))
+      in.fail(t, "expected '[' to start a " + entry_name + " entry, found " + in.describe(t));
+    Entry e;
+    e.value = weight_optional && !in.starts_float(in.peek()) ? 1.0 : in.parse_float();
+    in.accept(Sym::Comma);
+    read_rest(t, e);
+    map.push_back(e);
+  }
+}
 
 // The map values of #declare (each a Pigment, Normal, Texture or Density holding only that map).
 scene::PigmentPtr parse_pigment_map_value(Interpreter& in, const Token& kw);  // pigment.cpp

@@ -21,19 +21,27 @@ bool parse_bool(Interpreter& in) {
   in.fail(t, std::string("expected a photons item of ") + where + ", found " + in.describe(t));
 }
 
-}  // namespace
-
-std::shared_ptr<const scene::PhotonSettings> parse_global_photons(Interpreter& in,
-                                                                  const Token& kw) {
+// The braces of a photons block after its keyword kw: item(k) reads the item keyword k starts and
+// returns whether it is one of `where`'s.
+template <class Item>
+void parse_items(Interpreter& in, const Token& kw, const char* where, Item item) {
   in.expect_lbrace("photons");
-  auto p = std::make_shared<scene::PhotonSettings>();
-  p->where = in.where(kw);
   for (;;) {
     Token t = in.next();
     if (t.is(Sym::RBrace)) break;
     if (t.kind == Tok::End) in.fail_unclosed(kw);
-    if (t.kind != Tok::Keyword) bad_item(in, t, "global_settings");
-    switch (t.kw()) {
+    if (t.kind != Tok::Keyword || !item(t.kw())) bad_item(in, t, where);
+  }
+}
+
+}  // namespace
+
+std::shared_ptr<const scene::PhotonSettings> parse_global_photons(Interpreter& in,
+                                                                  const Token& kw) {
+  auto p = std::make_shared<scene::PhotonSettings>();
+  p->where = in.where(kw);
+  parse_items(in, kw, "global_settings", [&](Kw k) {
+    switch (k) {
       case Kw::k_spacing:  // spacing and count: the last one written decides
         p->spacing = in.parse_float();
         p->count = 0;
@@ -79,24 +87,20 @@ std::shared_ptr<const scene::PhotonSettings> parse_global_photons(Interpreter& i
         p->save_file = in.parse_string();
         break;
       default:
-        bad_item(in, t, "global_settings");
+        return false;
     }
-  }
+    return true;
+  });
   return p;
 }
 
 std::shared_ptr<const scene::ObjectPhotons> parse_object_photons(Interpreter& in, const Token& kw,
                                                                  const scene::ObjectPhotons* base) {
-  in.expect_lbrace("photons");
   auto p = base ? std::make_shared<scene::ObjectPhotons>(*base)
                 : std::make_shared<scene::ObjectPhotons>();
   p->where = in.where(kw);
-  for (;;) {
-    Token t = in.next();
-    if (t.is(Sym::RBrace)) break;
-    if (t.kind == Tok::End) in.fail_unclosed(kw);
-    if (t.kind != Tok::Keyword) bad_item(in, t, "an object");
-    switch (t.kw()) {
+  parse_items(in, kw, "an object", [&](Kw k) {
+    switch (k) {
       case Kw::k_target:
         p->target = true;
         p->spacing_multiplier = in.parse_float_optional(1.0);
@@ -114,24 +118,20 @@ std::shared_ptr<const scene::ObjectPhotons> parse_object_photons(Interpreter& in
         p->pass_through = in.parse_bool_optional();
         break;
       default:
-        bad_item(in, t, "an object");
+        return false;
     }
-  }
+    return true;
+  });
   return p;
 }
 
 std::shared_ptr<const scene::LightPhotons> parse_light_photons(Interpreter& in, const Token& kw,
                                                                const scene::LightPhotons* base) {
-  in.expect_lbrace("photons");
   auto p =
       base ? std::make_shared<scene::LightPhotons>(*base) : std::make_shared<scene::LightPhotons>();
   p->where = in.where(kw);
-  for (;;) {
-    Token t = in.next();
-    if (t.is(Sym::RBrace)) break;
-    if (t.kind == Tok::End) in.fail_unclosed(kw);
-    if (t.kind != Tok::Keyword) bad_item(in, t, "a light source");
-    switch (t.kw()) {
+  parse_items(in, kw, "a light source", [&](Kw k) {
+    switch (k) {
       case Kw::k_refraction:
         p->refraction = parse_bool(in);
         break;
@@ -142,9 +142,10 @@ std::shared_ptr<const scene::LightPhotons> parse_light_photons(Interpreter& in, 
         p->area_light = in.parse_bool_optional();
         break;
       default:
-        bad_item(in, t, "a light source");
+        return false;
     }
-  }
+    return true;
+  });
   return p;
 }
 

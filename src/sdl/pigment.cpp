@@ -151,28 +151,13 @@ void PigmentParser::list(PatternKind kind, int count) {
 // pigment_map { [value pigment body] ... } or { PigmentMapIdentifier }.
 void PigmentParser::pigment_map(const Token& open, scene::Pigment& p) {
   NestGuard guard(in_, open);  // maps nest through their entries' bodies
-  in_.expect_lbrace("pigment_map");
-  p.pigment_map.clear();
-  if (const Value* m = take_map_identifier(in_, ValueType::PigmentMap)) {
-    p.pigment_map = m->get<scene::Pigment>()->pigment_map;
-    in_.expect_rbrace(open);  // POV-Ray takes no entries after the identifier
-    return;
-  }
-  for (;;) {
-    Token t = in_.next();
-    if (t.is(Sym::RBrace)) break;
-    if (t.kind == Tok::End) in_.fail_unclosed(open);
-    if (!t.is(Sym::LBracket))
-      in_.fail(t, "expected '[' to start a pigment map entry, found " + in_.describe(t));
-    scene::PigmentMapEntry e;
-    // average's entries may leave out the weight (POV-Ray's 1), as [function { } color_map { }].
-    e.value = in_.starts_float(in_.peek()) ? in_.parse_float() : 1.0;
-    in_.accept(Sym::Comma);
-    auto body_pigment = std::make_shared<scene::Pigment>();
-    body(t, *body_pigment, Sym::RBracket);
-    e.pigment = body_pigment;
-    p.pigment_map.push_back(e);
-  }
+  // average's entries may leave out the weight, as [function { } color_map { }].
+  parse_map_block(in_, open, "pigment_map", ValueType::PigmentMap, p, &scene::Pigment::pigment_map,
+                  true, [&](const Token& t, scene::PigmentMapEntry& e) {
+                    auto entry = std::make_shared<scene::Pigment>();
+                    body(t, *entry, Sym::RBracket);
+                    e.pigment = entry;
+                  });
 }
 
 }  // namespace

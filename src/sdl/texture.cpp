@@ -207,15 +207,8 @@ void TextureParser::body(const Token& open, std::shared_ptr<scene::Texture>& tex
 
 // Up to `count` texture { } blocks, commas optional; missing ones stay null.
 void TextureParser::list(scene::PatternKind, int count) {
-  scene::Texture& tex = *current_;
-  tex.entries.assign(count, nullptr);
-  for (int i = 0; i < count; ++i) {
-    if (i > 0) in_.accept(Sym::Comma);
-    Token e = in_.peek();
-    if (!e.is(Kw::k_texture)) break;
-    in_.next();
-    tex.entries[i] = in_.parse_texture(e);
-  }
+  parse_entry_blocks(in_, Kw::k_texture, count, current_->entries,
+                     [&](const Token& e) { return in_.parse_texture(e); });
 }
 
 // tiles { texture { } ... tile2 texture { } ... }: POV-Ray's checker of (layered) textures.
@@ -264,28 +257,14 @@ void TextureParser::material_map(const Token& kw, scene::Texture& tex) {
 // texture_map { [value texture body] ... } or { TextureMapIdentifier ... }.
 void TextureParser::texture_map(const Token& open, scene::Texture& tex) {
   NestGuard guard(in_, open);  // maps nest through their entries' bodies
-  in_.expect_lbrace("texture_map");
-  tex.texture_map.clear();
-  if (const Value* m = take_map_identifier(in_, ValueType::TextureMap)) {
-    tex.texture_map = m->get<scene::Texture>()->texture_map;
-    in_.expect_rbrace(open);  // POV-Ray takes no entries after the identifier
-    return;
-  }
-  for (;;) {
-    Token t = in_.next();
-    if (t.is(Sym::RBrace)) break;
-    if (t.kind == Tok::End) in_.fail_unclosed(open);
-    if (!t.is(Sym::LBracket))
-      in_.fail(t, "expected '[' to start a texture map entry, found " + in_.describe(t));
-    scene::TextureMapEntry e;
-    e.value = in_.starts_float(in_.peek()) ? in_.parse_float() : 1.0;
-    in_.accept(Sym::Comma);
-    auto entry = in_.default_texture_ ? std::make_shared<scene::Texture>(*in_.default_texture_)
-                                      : std::make_shared<scene::Texture>();
-    body(t, entry, Sym::RBracket);
-    e.texture = entry;
-    tex.texture_map.push_back(e);
-  }
+  parse_map_block(
+      in_, open, "texture_map", ValueType::TextureMap, tex, &scene::Texture::texture_map, true,
+      [&](const Token& t, scene::TextureMapEntry& e) {
+        auto entry = in_.default_texture_ ? std::make_shared<scene::Texture>(*in_.default_texture_)
+                                          : std::make_shared<scene::Texture>();
+        body(t, entry, Sym::RBracket);
+        e.texture = entry;
+      });
 }
 
 }  // namespace
@@ -307,7 +286,6 @@ std::shared_ptr<const scene::Finish> Interpreter::parse_finish(const Token& kw) 
   auto f = std::make_shared<scene::Finish>();
   take_value(*this, ValueType::Finish, *f);
   f->where = where(kw);
-  auto rgb = [](const scene::Color& c) { return scene::Color{c.r, c.g, c.b}; };
   for (;;) {
     Token t = next();
     if (t.is(Sym::RBrace)) break;
@@ -315,10 +293,10 @@ std::shared_ptr<const scene::Finish> Interpreter::parse_finish(const Token& kw) 
     if (t.kind != Tok::Keyword) fail(t, "expected a finish item, found " + describe(t));
     switch (t.kw()) {
       case Kw::k_ambient:
-        f->ambient = rgb(parse_color());
+        f->ambient = parse_rgb();
         break;
       case Kw::k_emission:
-        f->emission = rgb(parse_color());
+        f->emission = parse_rgb();
         break;
       case Kw::k_diffuse:
         f->diffuse = parse_float();
@@ -356,18 +334,18 @@ std::shared_ptr<const scene::Finish> Interpreter::parse_finish(const Token& kw) 
         break;
       case Kw::k_reflection: {
         if (!accept(Sym::LBrace)) {
-          f->reflection_min = f->reflection_max = rgb(parse_color());
+          f->reflection_min = f->reflection_max = parse_rgb();
           break;
         }
         Token open = last_;
-        scene::Color c1 = rgb(parse_color());
+        scene::Color c1 = parse_rgb();
         Token after = peek();  // the comma between minimum and maximum is optional
         bool second = accept(Sym::Comma) || !(after.is(Sym::RBrace) || after.is(Kw::k_fresnel) ||
                                               after.is(Kw::k_falloff) || after.is(Kw::k_exponent) ||
                                               after.is(Kw::k_metallic) || after.kind == Tok::End);
         if (second) {
           f->reflection_min = c1;
-          f->reflection_max = rgb(parse_color());
+          f->reflection_max = parse_rgb();
         } else {
           f->reflection_min = f->reflection_max = c1;
         }

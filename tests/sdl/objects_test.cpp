@@ -8,11 +8,6 @@ namespace {
 
 using math::Vec3;
 
-template <class T>
-const T& shape(const scene::Scene& s, size_t i = 0) {
-  return std::get<T>(s.objects.at(i)->shape);
-}
-
 TEST(Objects, Primitives) {
   auto s = parse(
       "sphere { <1,2,3>, 4 }\n"
@@ -86,8 +81,7 @@ TEST(Objects, MeshFromAMeshIdentifier) {
       "mesh { M translate z }\n"
       "mesh2 { M }\n");
   ASSERT_EQ(s.objects.size(), 2u);
-  for (const auto& o : s.objects)
-    EXPECT_EQ(std::get<scene::Mesh>(o->shape).faces.size(), 1u);
+  for (const auto& o : s.objects) EXPECT_EQ(std::get<scene::Mesh>(o->shape).faces.size(), 1u);
   EXPECT_EQ(s.objects[0]->transform.point({0, 0, 0}), scene::Vec3(0, 0, 1));
 }
 

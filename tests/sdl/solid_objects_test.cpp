@@ -11,11 +11,6 @@ namespace {
 using math::Vec2;
 using math::Vec3;
 
-template <class T>
-const T& shape(const scene::Scene& s, size_t i = 0) {
-  return std::get<T>(s.objects.at(i)->shape);
-}
-
 std::string warnings_of(const std::string& text) {
   std::string w;
   parse_string(text, "w.pov", options(nullptr, &w));

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <variant>
 
 #include "sdl/parse.h"
 
@@ -19,6 +20,12 @@ inline ParseOptions options(std::string* debug = nullptr, std::string* warnings 
 
 inline scene::Scene parse(const std::string& text, std::string* debug = nullptr) {
   return parse_string(text, "test.pov", options(debug));
+}
+
+// The shape of the scene's i-th object, which must be a T.
+template <class T>
+const T& shape(const scene::Scene& s, size_t i = 0) {
+  return std::get<T>(s.objects.at(i)->shape);
 }
 
 // The error text of parsing text, or "" when it parses.
