@@ -2,8 +2,6 @@
 // pigment_map, and the pattern modifiers (turbulence, octaves, omega, lambda, frequency, phase,
 // the wave types, warps), into scene::Pigment. image_map { } too. The pattern grammar is shared
 // with normals, textures and densities (pattern_grammar.cpp).
-#include <algorithm>
-
 #include "sdl/pattern_grammar.h"
 
 namespace strale::sdl {
@@ -26,34 +24,6 @@ scene::PigmentPtr solid(const scene::Color& c) {
   auto p = std::make_shared<scene::Pigment>();
   p->color = c;
   return p;
-}
-
-// A pigment identifier (or an array element holding one) copied into p.
-bool take_pigment(Interpreter& in, scene::Pigment& p) {
-  Token t = in.peek();
-  if (t.kind != Tok::Ident) return false;
-  Value* v = in.lookup(t.index);
-  if (!v) return false;
-  if (v->type == ValueType::Array) {
-    // An array of colours (or of anything but pigments) is read by the colour grammar instead:
-    // `pigment { Colours[i] * 0.5 }`. POV-Ray's arrays hold one type, so the first set element
-    // tells.
-    const auto& elements = v->get<ArrayValue>()->elements;
-    auto first = std::find_if(elements.begin(), elements.end(),
-                              [](const Value& e) { return e.type != ValueType::None; });
-    if (first != elements.end() && first->type != ValueType::Pigment) return false;
-    in.next();
-    Value* e = in.index_array(v, t, false);
-    if (e->type != ValueType::Pigment)
-      in.fail(t, "element of '" + in.ident_name(t) + "' is a " + value_type_name(e->type) +
-                     ", not a pigment");
-    p = *e->get<scene::Pigment>();
-    return true;
-  }
-  if (v->type != ValueType::Pigment) return false;
-  in.next();
-  p = *v->get<scene::Pigment>();
-  return true;
 }
 
 // The pigment grammar, shared by pigment { } and the brace-less bodies of pigment_map entries;
@@ -80,7 +50,9 @@ class PigmentParser : public PatternEntries {
 void PigmentParser::body(const Token& open, scene::Pigment& p, Sym close) {
   scene::Pigment* outer = current_;
   current_ = &p;
-  take_pigment(in_, p);
+  // An array of colours (or of anything but pigments) is left to the colour grammar:
+  // `pigment { Colours[i] * 0.5 }` (take_value looks at the first set element).
+  take_value(in_, ValueType::Pigment, p);
   p.where = in_.where(open);
   for (;;) {
     Token t = in_.next();
