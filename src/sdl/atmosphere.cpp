@@ -6,20 +6,6 @@ namespace strale::sdl {
 
 namespace {
 
-// `BLOCK { Ident ...`: the identifier's value copied when it is of the block's type.
-template <class T>
-std::shared_ptr<T> copy_or_new(Interpreter& in, ValueType type) {
-  Token t = in.peek();
-  if (t.kind == Tok::Ident) {
-    Value* v = in.lookup(t.index);
-    if (v && v->type == type) {
-      in.next();
-      return std::make_shared<T>(*v->get<T>());
-    }
-  }
-  return std::make_shared<T>();
-}
-
 // A colour item inside a block: a colour keyword or a colour identifier.
 bool starts_color(Interpreter& in, const Token& t) {
   if (t.kind == Tok::Ident) {
@@ -38,7 +24,8 @@ int parse_int(Interpreter& in) {
 std::shared_ptr<const scene::Fog> Interpreter::parse_fog(const Token& kw) {
   expect_lbrace("fog");
   NestGuard guard(*this, kw);
-  auto f = copy_or_new<scene::Fog>(*this, ValueType::Fog);
+  auto f = std::make_shared<scene::Fog>();
+  take_value(*this, ValueType::Fog, *f);  // BLOCK { Ident ...: a copy, then changed
   f->where = where(kw);
   for (;;) {
     Token t = next();
@@ -110,7 +97,8 @@ std::shared_ptr<const scene::Fog> Interpreter::parse_fog(const Token& kw) {
 std::shared_ptr<const scene::Rainbow> Interpreter::parse_rainbow(const Token& kw) {
   expect_lbrace("rainbow");
   NestGuard guard(*this, kw);
-  auto r = copy_or_new<scene::Rainbow>(*this, ValueType::Rainbow);
+  auto r = std::make_shared<scene::Rainbow>();
+  take_value(*this, ValueType::Rainbow, *r);  // BLOCK { Ident ...: a copy, then changed
   r->where = where(kw);
   Token angles = kw;  // the last arc_angle or falloff_angle: their mismatch is shown there
   for (;;) {
@@ -165,7 +153,8 @@ std::shared_ptr<const scene::Rainbow> Interpreter::parse_rainbow(const Token& kw
 std::shared_ptr<const scene::SkySphere> Interpreter::parse_sky_sphere(const Token& kw) {
   expect_lbrace("sky_sphere");
   NestGuard guard(*this, kw);
-  auto s = copy_or_new<scene::SkySphere>(*this, ValueType::SkySphere);
+  auto s = std::make_shared<scene::SkySphere>();
+  take_value(*this, ValueType::SkySphere, *s);  // BLOCK { Ident ...: a copy, then changed
   s->where = where(kw);
   for (;;) {
     Token t = next();

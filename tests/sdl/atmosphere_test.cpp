@@ -89,6 +89,15 @@ TEST(Fog, IdentifierIsCopiedThenChanged) {
   EXPECT_EQ(s.fogs[1]->fog_type, 1);  // the declared fog itself is unchanged
 }
 
+TEST(Fog, ArrayElementsAreIdentifiersToo) {
+  auto s = parse(
+      "#declare Fs = array[2] { fog { distance 7 }, fog { distance 9 } }\n"
+      "fog { Fs[1] fog_alt 2 }\n");
+  ASSERT_EQ(s.fogs.size(), 1u);
+  EXPECT_EQ(s.fogs[0]->distance, 9);
+  EXPECT_EQ(s.fogs[0]->fog_alt, 2);
+}
+
 TEST(Fog, Errors) {
   expect_error("fog { distance 5 sphere }", "1:18", "expected a fog item");
   expect_error("fog { distance 5", "1:5", "unclosed");
