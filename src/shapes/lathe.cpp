@@ -112,13 +112,7 @@ void Lathe::hits(const Ray& ray, double tmin, double tmax, std::vector<Hit>& out
 }
 
 bool Lathe::intersect(const Ray& ray, double tmin, double tmax, Hit& hit) const {
-  thread_local std::vector<Hit> buf;
-  buf.clear();
-  hits(ray, tmin, tmax, buf);
-  if (buf.empty()) return false;
-  hit = *std::min_element(buf.begin(), buf.end(),
-                          [](const Hit& a, const Hit& b) { return a.t < b.t; });
-  return true;
+  return nearest_hit([&](std::vector<Hit>& out) { hits(ray, tmin, tmax, out); }, hit);
 }
 
 void Lathe::intersect_all(const Ray& ray, double tmin, std::vector<Hit>& out) const {

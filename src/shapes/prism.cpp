@@ -41,24 +41,11 @@ Prism::Prism(std::vector<Segment2> outline, double height1, double height2, bool
   }
 }
 
-bool Prism::inside_outline(double x, double z) const {
-  // Crossings of the ray from (x, z) towards +x.
-  int crossings = 0;
-  for (const Segment2& s : segs_) {
-    double c[4] = {s.y[0] - z, s.y[1], s.y[2], s.y[3]};
-    double r[kMaxSmallDegree + 1];
-    int nr = unit_roots(c, r);
-    for (int i = 0; i < nr; ++i)
-      if (s.at(r[i]).x > x) ++crossings;
-  }
-  return crossings % 2 == 1;
-}
-
 bool Prism::contains(const Vec3& p) const {
   if (!(p.y >= y0_ && p.y <= y1_) || segs_.empty()) return false;
-  if (!conic_) return inside_outline(p.x, p.z);
+  if (!conic_) return inside_curves(segs_, p.x, p.z);
   if (!(p.y != 0)) return false;
-  return inside_outline(p.x / p.y, p.z / p.y);
+  return inside_curves(segs_, p.x / p.y, p.z / p.y);
 }
 
 Vec3 Prism::outward(const Vec3& p, Vec3 n) const {
@@ -70,7 +57,7 @@ Vec3 Prism::outward(const Vec3& p, Vec3 n) const {
   Vec3 q = p + n * (1e-7 * size_ * scale);
   double y = conic_ ? q.y : 1.0;
   if (conic_ && !(y != 0)) return n;
-  return inside_outline(q.x / y, q.z / y) ? -n : n;
+  return inside_curves(segs_, q.x / y, q.z / y) ? -n : n;
 }
 
 void Prism::hits(const Ray& ray, double tmin, double tmax, std::vector<Hit>& out) const {
@@ -99,7 +86,7 @@ void Prism::hits(const Ray& ray, double tmin, double tmax, std::vector<Hit>& out
       Vec3 p = ray.at(t);
       double k = conic_ ? y : 1.0;
       if (conic_ && !(k != 0)) continue;
-      if (inside_outline(p.x / k, p.z / k)) push(t, Vec3(0, y == y0_ ? -1 : 1, 0));
+      if (inside_curves(segs_, p.x / k, p.z / k)) push(t, Vec3(0, y == y0_ ? -1 : 1, 0));
     }
   }
   // Sides.
@@ -138,13 +125,7 @@ void Prism::hits(const Ray& ray, double tmin, double tmax, std::vector<Hit>& out
 }
 
 bool Prism::intersect(const Ray& ray, double tmin, double tmax, Hit& hit) const {
-  thread_local std::vector<Hit> buf;
-  buf.clear();
-  hits(ray, tmin, tmax, buf);
-  if (buf.empty()) return false;
-  hit = *std::min_element(buf.begin(), buf.end(),
-                          [](const Hit& a, const Hit& b) { return a.t < b.t; });
-  return true;
+  return nearest_hit([&](std::vector<Hit>& out) { hits(ray, tmin, tmax, out); }, hit);
 }
 
 void Prism::intersect_all(const Ray& ray, double tmin, std::vector<Hit>& out) const {

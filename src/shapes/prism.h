@@ -19,14 +19,12 @@ class Prism final : public Shape {
   bool intersect(const Ray& ray, double tmin, double tmax, Hit& hit) const override;
   void intersect_all(const Ray& ray, double tmin, std::vector<Hit>& out) const override;
   BBox bounds() const override { return bounds_; }
-  // Whether (x, z) is inside the outline at y = 1 (even-odd over the sub-outlines).
-  bool inside_outline(double x, double z) const;
 
  protected:
   bool contains(const Vec3& p) const override;
 
  private:
-  // Appends the hits in (tmin, tmax); `first_only` keeps only the nearest.
+  // Appends every hit in (tmin, tmax), in no particular order.
   void hits(const Ray& ray, double tmin, double tmax, std::vector<Hit>& out) const;
   Vec3 outward(const Vec3& p, Vec3 n) const;
 

@@ -2,6 +2,7 @@
 // along a ray (for CSG), whether a point is inside, and its world bounds.
 #pragma once
 
+#include <algorithm>
 #include <functional>
 #include <vector>
 
@@ -121,6 +122,19 @@ class Shape {
  private:
   ShapeKind kind_;
 };
+
+// The nearest hit, for shapes whose hits come per segment in no order: `gather(out)` appends
+// every hit in the wanted interval (lathe, sor, prism).
+template <class Gather>
+bool nearest_hit(Gather&& gather, Hit& hit) {
+  thread_local std::vector<Hit> buf;
+  buf.clear();
+  gather(buf);
+  if (buf.empty()) return false;
+  hit = *std::min_element(buf.begin(), buf.end(),
+                          [](const Hit& a, const Hit& b) { return a.t < b.t; });
+  return true;
+}
 
 // Solves a t^2 + 2 b t + c = 0 (the notes' form); returns the number of real roots, ascending.
 int solve_half_quadratic(double a, double b, double c, double& t0, double& t1);
