@@ -61,7 +61,9 @@ TEST(ImplicitShapes, IsosurfaceSphereIsTheUnitSphere) {
     // The closed form: |o + t d| = 1.
     double b = math::dot(o, d), c = math::dot(o, o) - 1, disc = b * b - c;
     if (disc < 1e-6) {
-      if (disc < -1e-6) EXPECT_FALSE(r.hit) << i;
+      if (disc < -1e-6) {
+        EXPECT_FALSE(r.hit) << i;
+      }
       continue;
     }
     ASSERT_TRUE(r.hit) << i;
