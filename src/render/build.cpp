@@ -5,10 +5,10 @@
 #include <numbers>
 #include <set>
 
-#include "render/build_surfaces.h"
-#include "render/gamma.h"
 #include "image/image.h"
 #include "image/image_io.h"
+#include "render/build_surfaces.h"
+#include "render/gamma.h"
 #include "shapes/bicubic_patch.h"
 #include "shapes/blob.h"
 #include "shapes/box.h"
@@ -62,8 +62,19 @@ class Builder {
     if (warn_) warn_("unsupported feature (ignored): " + what);
   }
 
+  // Normals are not drawn yet: one warning for each normal { } an object uses, with its place
+  // (a declared normal no object uses, as in textures.inc, says nothing).
+  void warn_normals(const scene::Texture* tex) {
+    if (!tex) return;
+    if (tex->normal) warn_once("normal at " + tex->normal->where.str());
+    for (const auto& l : tex->layers) warn_normals(l.get());
+    for (const auto& e : tex->entries) warn_normals(e.get());
+    for (const auto& e : tex->texture_map) warn_normals(e.texture.get());
+  }
+
   const shading::Material* material(const scene::Texture* tex, const scene::Interior* interior,
                                     const Transform& world) {
+    warn_normals(tex);
     // Layered and patterned textures: one plain texture stands in (the SDL warned).
     const std::shared_ptr<const scene::Texture> drawn = drawn_texture(tex);
     tex = drawn.get();
@@ -340,8 +351,8 @@ class Builder {
       }
       comps.push_back(s);
     }
-    auto blob = std::make_unique<shapes::Blob>(std::move(comps), b.threshold,
-                                               int(textured.size()) + 1);
+    auto blob =
+        std::make_unique<shapes::Blob>(std::move(comps), b.threshold, int(textured.size()) + 1);
     // A component's texture moves with the component (its transform, then the blob's).
     for (size_t k = 0; k < textured.size(); ++k)
       blob->part(int(k + 1)).material =
@@ -399,11 +410,10 @@ class Builder {
       centers.push_back(b.center);
       radii.push_back(b.radius);
     }
-    shapes::SweepKind kind = s.spline == scene::SphereSweep::Spline::Cubic
-                                 ? shapes::SweepKind::Cubic
-                             : s.spline == scene::SphereSweep::Spline::BSpline
-                                 ? shapes::SweepKind::BSpline
-                                 : shapes::SweepKind::Linear;
+    shapes::SweepKind kind =
+        s.spline == scene::SphereSweep::Spline::Cubic     ? shapes::SweepKind::Cubic
+        : s.spline == scene::SphereSweep::Spline::BSpline ? shapes::SweepKind::BSpline
+                                                          : shapes::SweepKind::Linear;
     auto segs = shapes::sweep_segments(kind, centers, radii);
     if (segs.empty()) return nullptr;
     return wrap(std::make_unique<shapes::SphereSweep>(std::move(segs), s.tolerance), w);
@@ -435,8 +445,8 @@ class Builder {
       };
       for (int iz = 0; iz < g.nz; ++iz)
         for (int ix = 0; ix < g.nx; ++ix) {
-          const image::Rgba& p = img.at(pick(ix, g.nx, img.width()),
-                                        img.height() - 1 - pick(iz, g.nz, img.height()));
+          const image::Rgba& p =
+              img.at(pick(ix, g.nx, img.width()), img.height() - 1 - pick(iz, g.nz, img.height()));
           g.height[size_t(iz) * g.nx + ix] =
               (p.r == p.g && p.g == p.b) ? double(p.r) : grey(p.r, p.g, p.b);
         }
@@ -471,7 +481,7 @@ class Builder {
   // Shapes the description keeps but no renderer draws yet (solid_shapes.h, implicit_shapes.h):
   // the language already listed each use in Scene::unsupported, with its place.
   template <class S>
-    requires requires { S::kName; }
+  requires requires { S::kName; }
   ShapePtr make_shape(const S&, const Transform&, const shading::Material*,
                       const scene::Interior*) {
     return nullptr;

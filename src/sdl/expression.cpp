@@ -555,11 +555,8 @@ Value Interpreter::parse_rvalue() {
       case Kw::k_spline:
         return parse_spline(*this, t);
       // Textures and media: normals, densities and the maps.
-      case Kw::k_normal: {
-        Value v = Value::of(ValueType::Normal, parse_normal(t));
-        note_unsupported(t, "normal");
-        return v;
-      }
+      case Kw::k_normal:  // the renderer warns where a normal is used
+        return Value::of(ValueType::Normal, parse_normal(t));
       case Kw::k_media: {
         Value v = Value::of(ValueType::Media, parse_media(t));
         note_unsupported(t, "media");

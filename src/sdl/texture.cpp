@@ -150,8 +150,7 @@ void TextureParser::body(const Token& open, std::shared_ptr<scene::Texture>& tex
           } else if (t.is(Kw::k_finish)) {
             tex->finish = in_.parse_finish(t);
           } else {
-            tex->normal = in_.parse_normal(t);
-            in_.note_unsupported(t, "normal");
+            tex->normal = in_.parse_normal(t);  // the renderer warns where it is used
           }
           continue;
         case Kw::k_uv_mapping:
@@ -528,8 +527,7 @@ void Interpreter::parse_default(const Token& kw) {
     } else if (t.is(Kw::k_finish)) {
       d->finish = parse_finish(t);
     } else if (t.is(Kw::k_normal)) {
-      d->normal = parse_normal(t);
-      note_unsupported(t, "default normal");
+      d->normal = parse_normal(t);  // the renderer warns where it is used
     } else {
       fail(t, "expected texture, pigment, finish or normal in default { }, found " + describe(t));
     }

@@ -2,6 +2,7 @@
 // places a normal may be written (texture, object, #default, camera, blob component).
 #include <gtest/gtest.h>
 
+#include "render/build.h"
 #include "sdl/parse.h"
 #include "test_util.h"
 
@@ -174,12 +175,21 @@ TEST(Normal, ObjectNormalIsPlacedWhereWritten) {
   EXPECT_EQ(world, scene::Vec3(0, 0, 0));
 }
 
-TEST(Normal, OneWarningPerNormalWritten) {
-  auto s = parse("#declare N = normal { bumps }\nsphere { 0, 1 normal { N } }\n");
-  int normals = 0;
-  for (const auto& u : s.unsupported) normals += u.find("normal") != std::string::npos;
-  EXPECT_EQ(normals, 2);  // the declaration and the object's normal, each with its place
-  EXPECT_NE(s.unsupported[0].find("test.pov:1:14"), std::string::npos);
+TEST(Normal, OneWarningPerNormalUsed) {
+  // The language keeps normals silently; the renderer, which does not draw them yet, names each
+  // one an object uses. A declared normal that nothing uses (as in textures.inc) says nothing.
+  auto s = parse(
+      "#declare N = normal { bumps }\n#declare Unused = normal { dents }\n"
+      "sphere { 0, 1 normal { N } }\nsphere { 0, 1 texture { normal { N } } translate x }\n");
+  EXPECT_TRUE(s.unsupported.empty());
+  std::vector<std::string> warnings;
+  render::build_scene(s, [&](const std::string& w) { warnings.push_back(w); });
+  std::vector<std::string> normals;
+  for (const auto& w : warnings)
+    if (w.find("normal at") != std::string::npos) normals.push_back(w);
+  ASSERT_EQ(normals.size(), 2u);
+  EXPECT_NE(normals[0].find("test.pov:3:15"), std::string::npos) << normals[0];
+  EXPECT_NE(normals[1].find("test.pov:4:25"), std::string::npos) << normals[1];
 }
 
 TEST(Normal, Errors) {

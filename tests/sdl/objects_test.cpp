@@ -182,8 +182,9 @@ TEST(Objects, UnsupportedFeaturesAreRecordedNotDropped) {
   auto s = parse(
       "text { internal 1 \"a\" 1, 0 }\nsphere { 0, 1 normal { bumps 0.5 } pigment { bozo } }\n");
   EXPECT_TRUE(std::holds_alternative<scene::Text>(s.objects[0]->shape));
-  // Patterns are kept in the description since issue 3 (the renderer warns about bozo).
-  ASSERT_EQ(s.unsupported.size(), 2u);
+  // Patterns and normals are kept in the description; the renderer warns about bozo and the
+  // normal where an object uses them.
+  ASSERT_EQ(s.unsupported.size(), 1u);
   EXPECT_NE(s.unsupported[0].find("text"), std::string::npos);
   EXPECT_NE(s.unsupported[0].find("test.pov:1:1"), std::string::npos);
   EXPECT_EQ(s.objects[1]->texture->pigment->pattern, scene::PatternKind::Bozo);
