@@ -136,6 +136,27 @@ bool nearest_hit(Gather&& gather, Hit& hit) {
   return true;
 }
 
+// For shapes that visit their crossings in ascending t (blob, superellipsoid, sphere_sweep):
+// `visit(lo, hi, f)` calls f(t) for each crossing in (lo, hi) until f returns false, and
+// `make(t)` builds the hit there. The nearest hit, and every hit beyond tmin.
+template <class Visit, class Make>
+bool first_crossing(Visit&& visit, Make&& make, double tmin, double tmax, Hit& hit) {
+  bool found = false;
+  visit(tmin, tmax, [&](double t) {
+    hit = make(t);
+    found = true;
+    return false;
+  });
+  return found;
+}
+template <class Visit, class Make>
+void every_crossing(Visit&& visit, Make&& make, double tmin, std::vector<Hit>& out) {
+  visit(tmin, BBox::kInf, [&](double t) {
+    out.push_back(make(t));
+    return true;
+  });
+}
+
 // Solves a t^2 + 2 b t + c = 0 (the notes' form); returns the number of real roots, ascending.
 int solve_half_quadratic(double a, double b, double c, double& t0, double& t1);
 

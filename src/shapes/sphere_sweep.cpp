@@ -200,20 +200,13 @@ Hit SphereSweep::make_hit(const Ray& ray, double t) const {
 }
 
 bool SphereSweep::intersect(const Ray& ray, double tmin, double tmax, Hit& hit) const {
-  bool found = false;
-  crossings(ray, tmin, tmax, [&](double t) {
-    hit = make_hit(ray, t);
-    found = true;
-    return false;
-  });
-  return found;
+  return first_crossing([&](double lo, double hi, auto&& f) { crossings(ray, lo, hi, f); },
+                        [&](double t) { return make_hit(ray, t); }, tmin, tmax, hit);
 }
 
 void SphereSweep::intersect_all(const Ray& ray, double tmin, std::vector<Hit>& out) const {
-  crossings(ray, tmin, BBox::kInf, [&](double t) {
-    out.push_back(make_hit(ray, t));
-    return true;
-  });
+  every_crossing([&](double lo, double hi, auto&& f) { crossings(ray, lo, hi, f); },
+                 [&](double t) { return make_hit(ray, t); }, tmin, out);
 }
 
 }  // namespace strale::shapes
