@@ -10,8 +10,8 @@ set(STRALE_PARTS
   functions
   sdl
   image
-  shapes
   accel
+  shapes
   shading
   render
   app/strale

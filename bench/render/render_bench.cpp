@@ -4,9 +4,9 @@
 #include <memory>
 #include <random>
 
-#include "accel/bvh.h"
 #include "render/build.h"
 #include "render/render.h"
+#include "render/scene_geometry.h"
 #include "render/tracer.h"
 #include "scenes.h"
 #include "shapes/sphere.h"
@@ -16,20 +16,19 @@ using namespace strale;
 static void BM_BvhNearest(benchmark::State& state) {
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> pos(-50, 50), dir(-1, 1);
-  std::vector<std::unique_ptr<shapes::Shape>> owned;
-  std::vector<const shapes::Shape*> ptrs;
-  for (int i = 0; i < state.range(0); ++i) {
-    owned.push_back(std::make_unique<shapes::Sphere>(math::Vec3{pos(rng), pos(rng), pos(rng)}, 1));
-    ptrs.push_back(owned.back().get());
-  }
-  accel::Bvh bvh(ptrs);
+  std::vector<std::unique_ptr<shapes::Shape>> roots;
+  for (int i = 0; i < state.range(0); ++i)
+    roots.push_back(std::make_unique<shapes::Sphere>(math::Vec3{pos(rng), pos(rng), pos(rng)}, 1));
+  std::vector<std::unique_ptr<render::Primitive>> prims;
+  prims.push_back(std::make_unique<render::Primitive>());
+  render::SceneGeometry geometry(std::move(roots), std::move(prims));
   std::vector<math::Ray> rays;
   for (int i = 0; i < 4096; ++i)
     rays.push_back({{0, 0, -100}, normalize(math::Vec3{dir(rng) * 0.5, dir(rng) * 0.5, 1})});
   size_t k = 0;
   for (auto _ : state) {
     shapes::Hit h;
-    bool hit = bvh.intersect(accel::RayInfo(rays[k++ & 4095]), shapes::kMinT, 1e30, h, nullptr);
+    bool hit = geometry.intersect(rays[k++ & 4095], shapes::kMinT, 1e30, h);
     benchmark::DoNotOptimize(hit);
   }
   state.SetItemsProcessed(state.iterations());

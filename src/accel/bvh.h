@@ -1,119 +1,140 @@
-// Bounding volume hierarchy over finite shapes, built with the binned surface-area heuristic and
-// flattened depth-first (left child follows its parent). Unbounded shapes stay outside it and are
-// tested beside it by the Scene accelerator.
+// Bounding volume hierarchy over boxes: built with the binned surface-area heuristic and flattened
+// depth-first (a left child follows its parent). It knows nothing of what the boxes hold: a leaf
+// names items by their index in the builder's input, and the caller's callback tests them. The
+// scene's top level (render/scene_geometry.h) and every triangle mesh (shapes/mesh.h) use it.
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "math/bbox.h"
-#include "shapes/shape.h"
+#include "math/ray.h"
 
 namespace strale::accel {
 
 using math::BBox;
 using math::Ray;
 using math::Vec3;
-using shapes::Hit;
-using shapes::Shape;
-using shapes::TestCounters;
 
-// Precomputed per-ray data for the slab tests.
+// Per-ray data for the slab tests.
 struct RayInfo {
   Ray ray;
   Vec3 inv_dir;
   int neg[3];
   explicit RayInfo(const Ray& r);
+  // Entry distance into b within (tmin, tmax), or +inf when missed.
+  double enter(const BBox& b, double tmin, double tmax) const;
 };
 
 class Bvh {
  public:
   Bvh() = default;
-  explicit Bvh(std::vector<const Shape*> shapes, int max_leaf = 2);
+  // Items with an empty box are left out (they can never be hit). Leaves hold at most
+  // `max_leaf` items, except for pathological input (many coincident boxes).
+  explicit Bvh(std::span<const BBox> boxes, int max_leaf = 2);
 
-  // Nearest hit in (tmin, tmax).
-  bool intersect(const RayInfo& ri, double tmin, double tmax, Hit& hit,
-                 TestCounters* counters) const;
-  // Any hit in (tmin, tmax) accepted by filter(hit, top_level_shape) (for shadow rays); the filter
-  // may also record transparent occluders. Returns true as soon as the filter says "opaque".
-  template <class Filter>
-  bool occluded(const RayInfo& ri, double tmin, double tmax, Filter&& filter,
-                TestCounters* counters) const;
-
+  bool empty() const { return nodes_.empty(); }
   size_t node_count() const { return nodes_.size(); }
   int depth() const { return depth_; }
-  bool empty() const { return shapes_.empty(); }
   BBox bounds() const { return nodes_.empty() ? BBox{} : nodes_[0].box; }
+  // The items in leaf order: slot k of a leaf range holds item order()[k].
+  const std::vector<uint32_t>& order() const { return order_; }
+
+  // Nearest-first walk: calls leaf(slot, tmax) for each leaf slot whose box the ray enters
+  // before tmax; leaf returns true when it found a hit and lowered tmax, which prunes the rest.
+  // `box_tests` counts the boxes tested (statistics). Returns whether any leaf returned true.
+  template <class Leaf>
+  bool nearest(const RayInfo& ri, double tmin, double& tmax, Leaf&& leaf,
+               long long* box_tests = nullptr) const;
+  // Any-hit walk: calls visit(slot) for every slot whose box the ray meets in (tmin, tmax) until
+  // visit returns true (then returns true).
+  template <class Visit>
+  bool any(const RayInfo& ri, double tmin, double tmax, Visit&& visit,
+           long long* box_tests = nullptr) const;
 
  private:
   struct Node {
     BBox box;
-    uint32_t first = 0;  // leaf: first shape index; inner: index of the right child
-    uint16_t count = 0;  // shapes in a leaf; 0 for inner nodes
-    uint8_t axis = 0;    // split axis of an inner node
+    uint32_t first = 0;  // leaf: first slot; inner: index of the right child
+    uint32_t count = 0;  // slots in a leaf; 0 for inner nodes
   };
-  struct Ref {
-    BBox box;
-    Vec3 centroid;
-    const Shape* shape;
-  };
-  int build(std::vector<Ref>& refs, size_t begin, size_t end, int depth);
-  static bool box_hit(const BBox& b, const RayInfo& ri, double tmin, double tmax);
+  struct Ref;
+  uint32_t build(std::vector<Ref>& refs, uint32_t begin, uint32_t end, int depth);
 
   std::vector<Node> nodes_;
-  std::vector<const Shape*> shapes_;
+  std::vector<uint32_t> order_;
   int max_leaf_ = 2;
   int depth_ = 0;
+  static constexpr int kStack = 128;  // the builder keeps the depth below this
 };
 
-inline bool Bvh::box_hit(const BBox& b, const RayInfo& ri, double tmin, double tmax) {
-  const Vec3& o = ri.ray.origin;
-  double tx0 = ((ri.neg[0] ? b.hi.x : b.lo.x) - o.x) * ri.inv_dir.x;
-  double tx1 = ((ri.neg[0] ? b.lo.x : b.hi.x) - o.x) * ri.inv_dir.x;
-  double ty0 = ((ri.neg[1] ? b.hi.y : b.lo.y) - o.y) * ri.inv_dir.y;
-  double ty1 = ((ri.neg[1] ? b.lo.y : b.hi.y) - o.y) * ri.inv_dir.y;
-  double tz0 = ((ri.neg[2] ? b.hi.z : b.lo.z) - o.z) * ri.inv_dir.z;
-  double tz1 = ((ri.neg[2] ? b.lo.z : b.hi.z) - o.z) * ri.inv_dir.z;
-  // NaN (0 * inf on a slab boundary) must not reject: max/min below ignore it on the right side.
-  double t0 = std::max(std::max(tx0, ty0), std::max(tz0, tmin));
-  double t1 = std::min(std::min(tx1, ty1), std::min(tz1, tmax));
-  return t0 <= t1;
-}
-
-template <class Filter>
-bool Bvh::occluded(const RayInfo& ri, double tmin, double tmax, Filter&& filter,
-                   TestCounters* counters) const {
+template <class Leaf>
+bool Bvh::nearest(const RayInfo& ri, double tmin, double& tmax, Leaf&& leaf,
+                  long long* box_tests) const {
   if (nodes_.empty()) return false;
-  uint32_t stack[128];
+  if (box_tests) ++*box_tests;
+  if (ri.enter(nodes_[0].box, tmin, tmax) == BBox::kInf) return false;
+  uint32_t stack[kStack];
+  double stack_t[kStack];
   int sp = 0;
   uint32_t idx = 0;
-  Hit h;
+  bool found = false;
   for (;;) {
-    const Node& n = nodes_[idx];
-    if (counters) ++counters->bbox_tests;
-    if (box_hit(n.box, ri, tmin, tmax)) {
-      if (n.count > 0) {
-        for (uint32_t i = n.first; i < n.first + n.count; ++i) {
-          const Shape* s = shapes_[i];
-          if (counters) ++counters->tests[int(s->kind())];
-          if (s->intersect(ri.ray, tmin, tmax, h)) {
-            if (counters) ++counters->hits[int(s->kind())];
-            if (filter(h, s)) return true;
-          }
-        }
-      } else {
-        // Near child first so opaque occluders are found early.
-        uint32_t near = idx + 1, far = n.first;
-        if (ri.neg[n.axis]) std::swap(near, far);
-        stack[sp++] = far;
-        idx = near;
+    const Node& node = nodes_[idx];
+    if (node.count > 0) {
+      for (uint32_t i = node.first; i < node.first + node.count; ++i)
+        if (leaf(i, tmax)) found = true;
+    } else {
+      uint32_t l = idx + 1, r = node.first;
+      double tl = ri.enter(nodes_[l].box, tmin, tmax);
+      double tr = ri.enter(nodes_[r].box, tmin, tmax);
+      if (box_tests) *box_tests += 2;
+      if (tl != BBox::kInf && tr != BBox::kInf) {
+        if (tr < tl) std::swap(l, r), std::swap(tl, tr);
+        stack[sp] = r;  // the farther child waits
+        stack_t[sp++] = tr;
+        idx = l;
+        continue;
+      }
+      if (tl != BBox::kInf || tr != BBox::kInf) {
+        idx = tl != BBox::kInf ? l : r;
         continue;
       }
     }
-    if (sp == 0) break;
+    // Pop, skipping nodes entered beyond the (possibly lowered) tmax.
+    for (;;) {
+      if (sp == 0) return found;
+      --sp;
+      if (stack_t[sp] <= tmax) break;
+    }
+    idx = stack[sp];
+  }
+}
+
+template <class Visit>
+bool Bvh::any(const RayInfo& ri, double tmin, double tmax, Visit&& visit,
+              long long* box_tests) const {
+  if (nodes_.empty()) return false;
+  uint32_t stack[kStack];
+  int sp = 0;
+  uint32_t idx = 0;
+  for (;;) {
+    const Node& node = nodes_[idx];
+    if (box_tests) ++*box_tests;
+    if (ri.enter(node.box, tmin, tmax) != BBox::kInf) {
+      if (node.count > 0) {
+        for (uint32_t i = node.first; i < node.first + node.count; ++i)
+          if (visit(i)) return true;
+      } else {
+        stack[sp++] = node.first;
+        idx = idx + 1;
+        continue;
+      }
+    }
+    if (sp == 0) return false;
     idx = stack[--sp];
   }
-  return false;
 }
 
 }  // namespace strale::accel

@@ -12,6 +12,7 @@
 #include "shapes/bicubic_patch.h"
 #include "shapes/blob.h"
 #include "shapes/box.h"
+#include "shapes/clipped.h"
 #include "shapes/cone.h"
 #include "shapes/csg.h"
 #include "shapes/disc.h"
@@ -41,8 +42,14 @@ using math::Vec3;
 using shapes::Shape;
 using ShapePtr = std::unique_ptr<Shape>;
 
-class Builder;
-LightInfo make_light(const scene::Light& l, Builder& b);
+// What an object passes down to its children: POV-Ray's inheritance of textures, interiors
+// and flags through CSG.
+struct Inherited {
+  const shading::Material* material = nullptr;  // null: the default texture
+  const Interior* interior = nullptr;           // null: none given (vacuum)
+  bool no_shadow = false, no_reflection = false, no_image = false, hollow = false;
+  int light_group = 0;
+};
 
 class Builder {
  public:
@@ -72,8 +79,7 @@ class Builder {
     for (const auto& e : tex->texture_map) warn_normals(e.texture.get());
   }
 
-  const shading::Material* material(const scene::Texture* tex, const scene::Interior* interior,
-                                    const Transform& world) {
+  const shading::Material* material(const scene::Texture* tex, const Transform& world) {
     warn_normals(tex);
     // Layered and patterned textures: one plain texture stands in (the SDL warned).
     const std::shared_ptr<const scene::Texture> drawn = drawn_texture(tex);
@@ -87,10 +93,6 @@ class Builder {
       throw BuildError(e.what());
     }
     if (tex && tex->finish) m->finish = *tex->finish;
-    if (interior) {
-      m->ior = interior->ior;
-      m->has_interior = true;
-    }
     check_finish(m->finish);
     m->finalize();
     out_.materials.push_back(std::move(m));
@@ -101,55 +103,125 @@ class Builder {
     if (f.crand != 0) warn_once("finish crand");
     if (f.reflection_exponent != 1) warn_once("reflection exponent");
   }
-  void check_interior(const scene::Interior& i) {
-    if (i.fade_distance > 0 || i.fade_power > 0) warn_once("interior fade_distance/fade_power");
+  const Interior* interior(const scene::Interior& i) {
     if (i.caustics != 0) warn_once("interior caustics");
     if (i.dispersion != 1) warn_once("interior dispersion");
+    auto in = std::make_unique<Interior>();
+    in->ior = i.ior;
+    in->fade_distance = i.fade_distance;
+    in->fade_power = i.fade_power;
+    in->fade_color = shading::Rgb(i.fade_color);
+    out_.interiors.push_back(std::move(in));
+    return out_.interiors.back().get();
   }
 
-  ShapePtr make(const scene::Object& obj, const Transform& parent, const shading::Material* mat,
-                const scene::Interior* interior) {
+  // What obj's children inherit, and obj's own space: the parent's inheritance with obj's
+  // texture, interior, flags and light group on top.
+  Inherited enter(const scene::Object& obj, const Transform& world, const Inherited& parent) {
+    Inherited in = parent;
+    if (obj.interior) in.interior = interior(*obj.interior);
+    if (obj.texture) in.material = material(obj.texture.get(), world);
+    in.no_shadow = in.no_shadow || obj.no_shadow;
+    in.no_reflection = in.no_reflection || obj.no_reflection;
+    in.no_image = in.no_image || obj.no_image;
+    in.hollow = in.hollow || obj.hollow;  // POV-Ray passes hollow down to CSG children
+    if (const auto* c = std::get_if<scene::Csg>(&obj.shape); c && c->light_group)
+      in.light_group = light_group(*c, world);  // an inner group keeps its own
+    if (obj.double_illuminate) warn_once("double_illuminate");
+    return in;
+  }
+
+  // Whether a union's children may stand in the scene on their own (POV-Ray splits such unions
+  // into its bounding hierarchy): nothing but the union itself asks for its inside as a whole.
+  static bool splittable(const scene::Object& obj) {
+    const auto* c = std::get_if<scene::Csg>(&obj.shape);
+    return c && c->kind == scene::CsgKind::Union && !obj.inverse && obj.clipped_by.empty() &&
+           obj.bounded_by.empty();
+  }
+
+  // Adds obj to the scene's top level: a union's children one by one, anything else whole.
+  void add_root(const scene::Object& obj, const Transform& parent, const Inherited& from,
+                std::vector<ShapePtr>& roots) {
     Transform world = obj.transform.then(parent);
-    if (obj.interior) {
-      interior = obj.interior.get();
-      check_interior(*interior);
+    if (splittable(obj)) {
+      Inherited in = enter(obj, world, from);
+      for (const auto& child : std::get<scene::Csg>(obj.shape).children)
+        if (child) add_root(*child, world, in, roots);
+      return;
     }
-    if (obj.texture) {
-      mat = material(obj.texture.get(), interior, world);
-    } else if (obj.interior && !mat) {
-      mat = material(nullptr, interior, world);  // default texture, own interior
-    } else if (obj.interior && mat) {
-      // Same surface as the parent, own interior.
-      auto m = std::make_unique<shading::Material>(*mat);
-      m->ior = obj.interior->ior;
-      m->has_interior = true;
-      m->finalize();
-      out_.materials.push_back(std::move(m));
-      mat = out_.materials.back().get();
-    }
+    if (ShapePtr s = make(obj, parent, from)) roots.push_back(std::move(s));
+  }
+
+  ShapePtr make(const scene::Object& obj, const Transform& parent, const Inherited& from) {
+    Transform world = obj.transform.then(parent);
+    Inherited in = enter(obj, world, from);
+    // The primitive exists before the shape, so meshes and blobs can give it their parts.
+    auto prim = std::make_unique<Primitive>();
+    prim->material = in.material ? in.material : default_material();
+    prim->interior = in.interior ? in.interior : &kVacuum;
+    prim->no_shadow = in.no_shadow;
+    prim->no_reflection = in.no_reflection;
+    prim->no_image = in.no_image;
+    prim->hollow = in.hollow;
+    prim->light_group = in.light_group;
+    prim->where = &obj.where;
+    Primitive* saved = prim_;
+    prim_ = prim.get();
     where_ = &obj.where;
     object_ = &obj;
-    ShapePtr s = std::visit(
-        [&](const auto& shape) { return make_shape(shape, world, mat, interior); }, obj.shape);
+    ShapePtr s =
+        std::visit([&](const auto& shape) { return make_shape(shape, world, in); }, obj.shape);
+    prim_ = saved;
     if (!s) return s;
     if (obj.inverse) s->inverted = !s->inverted;
-    bool ns = obj.no_shadow, nr = obj.no_reflection, ni = obj.no_image;
-    s->no_shadow = s->no_shadow || ns;
-    s->no_reflection = s->no_reflection || nr;
-    s->no_image = s->no_image || ni;
-    s->for_each_leaf([&](Shape& leaf) {
-      if (!leaf.material) leaf.material = mat ? mat : default_material();
-      leaf.no_shadow = leaf.no_shadow || ns;
-      leaf.no_reflection = leaf.no_reflection || nr;
-      leaf.no_image = leaf.no_image || ni;
-      leaf.hollow = leaf.hollow || obj.hollow;  // POV-Ray passes hollow down to CSG children
-    });
-    if (obj.double_illuminate) warn_once("double_illuminate");
+    s = clip_and_bound(std::move(s), obj, world, in);
+    s->set_tag(uint32_t(primitives_.size()));
+    primitives_.push_back(std::move(prim));
     return s;
   }
 
+  // clipped_by and bounded_by, in the object's space.
+  ShapePtr clip_and_bound(ShapePtr s, const scene::Object& obj, const Transform& world,
+                          const Inherited& in) {
+    auto shapes_of = [&](const std::vector<scene::ObjectPtr>& list) {
+      std::vector<ShapePtr> out;
+      for (const auto& o : list)
+        if (o)
+          if (ShapePtr c = make(*o, world, in)) out.push_back(std::move(c));
+      return out;
+    };
+    if (!obj.clipped_by.empty()) s = std::make_unique<shapes::Clipped>(std::move(s), shapes_of(obj.clipped_by));
+    // bounded_by { clipped_by } bounds by the clip, which the clipped shape already does.
+    if (!obj.bounded_by.empty() && obj.bounded_by != obj.clipped_by)
+      s = std::make_unique<shapes::Bounded>(std::move(s), shapes_of(obj.bounded_by));
+    return s;
+  }
+
+  // A light_group's lights (placed by the group's transform) light only its objects.
+  int light_group(const scene::Csg& c, const Transform& w) {
+    int group = static_cast<int>(out_.group_global_lights.size());
+    out_.group_global_lights.push_back(c.global_lights);
+    for (const auto& l : c.lights) {
+      scene::Light lw = *l;
+      lw.location = w.point(l->location);
+      lw.point_at = w.point(l->point_at);
+      lw.axis1 = w.vector(l->axis1);
+      lw.axis2 = w.vector(l->axis2);
+      add_light(lw, group);
+    }
+    return group;
+  }
+
+  void add_light(const scene::Light& l, int group) {
+    if (l.kind == scene::LightKind::Parallel && l.area) warn_once("parallel area light (drawn with its samples on the light's plane)");
+    out_.lights.emplace_back(l);
+    out_.lights.back().group = group;
+  }
+
+  std::vector<std::unique_ptr<Primitive>> take_primitives() { return std::move(primitives_); }
+
   const shading::Material* default_material() {
-    if (!default_) default_ = material(nullptr, nullptr, Transform{});
+    if (!default_) default_ = material(nullptr, Transform{});
     return default_;
   }
 
@@ -166,15 +238,13 @@ class Builder {
     return true;
   }
 
-  ShapePtr make_shape(const scene::Sphere& s, const Transform& w, const shading::Material* m,
-                      const scene::Interior*) {
+  ShapePtr make_shape(const scene::Sphere& s, const Transform& w, const Inherited& in) {
     double k;
-    if (is_similarity(w, k) && (!needs_uv(m) || scale_translate(w)))
+    if (is_similarity(w, k) && (!needs_uv(in.material) || scale_translate(w)))
       return std::make_unique<shapes::Sphere>(w.point(s.center), s.radius * k);
     return wrap(std::make_unique<shapes::Sphere>(s.center, s.radius), w);
   }
-  ShapePtr make_shape(const scene::Plane& p, const Transform& w, const shading::Material*,
-                      const scene::Interior*) {
+  ShapePtr make_shape(const scene::Plane& p, const Transform& w, const Inherited&) {
     double len2 = length_squared(p.normal);
     if (len2 == 0) return nullptr;
     Vec3 on_plane = p.normal * (p.distance / std::sqrt(len2));
@@ -182,18 +252,15 @@ class Builder {
     Vec3 q = w.point(on_plane);
     return std::make_unique<shapes::Plane>(n, dot(n, q));
   }
-  ShapePtr make_shape(const scene::Box& b, const Transform& w, const shading::Material* m,
-                      const scene::Interior*) {
-    if (axis_aligned(w) && (!needs_uv(m) || scale_translate(w)))
+  ShapePtr make_shape(const scene::Box& b, const Transform& w, const Inherited& in) {
+    if (axis_aligned(w) && (!needs_uv(in.material) || scale_translate(w)))
       return std::make_unique<shapes::Box>(w.point(b.corner1), w.point(b.corner2));
     return wrap(std::make_unique<shapes::Box>(b.corner1, b.corner2), w);
   }
-  ShapePtr make_shape(const scene::Cylinder& c, const Transform& w, const shading::Material* m,
-                      const scene::Interior* i) {
-    return make_shape(scene::Cone{c.base, c.radius, c.cap, c.radius, c.open}, w, m, i);
+  ShapePtr make_shape(const scene::Cylinder& c, const Transform& w, const Inherited& in) {
+    return make_shape(scene::Cone{c.base, c.radius, c.cap, c.radius, c.open}, w, in);
   }
-  ShapePtr make_shape(const scene::Cone& c, const Transform& w, const shading::Material*,
-                      const scene::Interior*) {
+  ShapePtr make_shape(const scene::Cone& c, const Transform& w, const Inherited&) {
     double k;
     if (is_similarity(w, k))
       return std::make_unique<shapes::Cone>(w.point(c.base), c.base_radius * k, w.point(c.cap),
@@ -201,57 +268,35 @@ class Builder {
     return wrap(std::make_unique<shapes::Cone>(c.base, c.base_radius, c.cap, c.cap_radius, c.open),
                 w);
   }
-  ShapePtr make_shape(const scene::Disc& d, const Transform& w, const shading::Material*,
-                      const scene::Interior*) {
+  ShapePtr make_shape(const scene::Disc& d, const Transform& w, const Inherited&) {
     double k;
     if (is_similarity(w, k))
       return std::make_unique<shapes::Disc>(w.point(d.center), w.normal(d.normal), d.radius * k,
                                             d.hole_radius * k);
     return wrap(std::make_unique<shapes::Disc>(d.center, d.normal, d.radius, d.hole_radius), w);
   }
-  ShapePtr make_shape(const scene::Triangle& t, const Transform& w, const shading::Material*,
-                      const scene::Interior*) {
+  ShapePtr make_shape(const scene::Triangle& t, const Transform& w, const Inherited&) {
     return std::make_unique<shapes::Triangle>(w.point(t.a), w.point(t.b), w.point(t.c));
   }
-  ShapePtr make_shape(const scene::SmoothTriangle& t, const Transform& w, const shading::Material*,
-                      const scene::Interior*) {
+  ShapePtr make_shape(const scene::SmoothTriangle& t, const Transform& w, const Inherited&) {
     return std::make_unique<shapes::SmoothTriangle>(w.point(t.a), w.point(t.b), w.point(t.c),
                                                     w.normal(t.na), w.normal(t.nb), w.normal(t.nc));
   }
-  ShapePtr make_shape(const scene::Polygon& p, const Transform& w, const shading::Material*,
-                      const scene::Interior*) {
+  ShapePtr make_shape(const scene::Polygon& p, const Transform& w, const Inherited&) {
     std::vector<Vec3> pts;
     pts.reserve(p.points.size());
     for (const Vec3& q : p.points) pts.push_back(w.point(q));
     return std::make_unique<shapes::Polygon>(pts);
   }
-  ShapePtr make_shape(const scene::Csg& c, const Transform& w, const shading::Material* m,
-                      const scene::Interior* i) {
+  ShapePtr make_shape(const scene::Csg& c, const Transform& w, const Inherited& in) {
     std::vector<ShapePtr> kids;
     for (size_t k = 0; k < c.children.size(); ++k) {
       if (!c.children[k]) continue;
-      ShapePtr s = make(*c.children[k], w, m, i);
+      ShapePtr s = make(*c.children[k], w, in);
       if (!s) continue;
       // A difference is the first child intersected with the inverse of the rest.
       if (c.kind == scene::CsgKind::Difference && k > 0) s->inverted = !s->inverted;
       kids.push_back(std::move(s));
-    }
-    if (c.light_group) {  // its lights light only its objects (and the scene's, with global_lights)
-      int group = static_cast<int>(out_.group_global_lights.size());
-      out_.group_global_lights.push_back(c.global_lights);
-      for (const auto& l : c.lights) {
-        scene::Light lw = *l;
-        lw.location = w.point(l->location);
-        lw.point_at = w.point(l->point_at);
-        lw.axis1 = w.vector(l->axis1);
-        lw.axis2 = w.vector(l->axis2);
-        out_.lights.push_back(make_light(lw, *this));
-        out_.lights.back().group = group;
-      }
-      for (auto& kid : kids)  // an inner group keeps its own
-        kid->for_each_leaf([group](Shape& leaf) {
-          if (leaf.light_group == 0) leaf.light_group = group;
-        });
     }
     if (kids.empty()) return nullptr;
     shapes::CsgOp op = shapes::CsgOp::Union;
@@ -260,35 +305,30 @@ class Builder {
       op = shapes::CsgOp::Intersection;
     return std::make_unique<shapes::Csg>(op, std::move(kids));
   }
-  ShapePtr make_shape(const scene::Mesh& m, const Transform& w, const shading::Material*,
-                      const scene::Interior* i) {
+  ShapePtr make_shape(const scene::Mesh& m, const Transform& w, const Inherited& in) {
     auto mesh = std::make_unique<shapes::Mesh>(mesh_input(m, w, *where_));
     // mesh2's texture_list: part k + 1 wears textures[k]; part 0 the object's own texture.
+    prim_->parts.assign(m.textures.size(), nullptr);
     for (size_t k = 0; k < m.textures.size(); ++k)
-      if (m.textures[k])
-        mesh->part(static_cast<uint32_t>(k + 1)).material = material(m.textures[k].get(), i, w);
+      if (m.textures[k]) prim_->parts[k] = material(m.textures[k].get(), w);
     return mesh;
   }
-  ShapePtr make_shape(const scene::NurbsSurface& n, const Transform& w, const shading::Material*,
-                      const scene::Interior*) {
+  ShapePtr make_shape(const scene::NurbsSurface& n, const Transform& w, const Inherited&) {
     return std::make_unique<shapes::Mesh>(nurbs_input(n, w, *where_));
   }
   ShapePtr make_shape(const scene::SubdivisionSurface& s, const Transform& w,
-                      const shading::Material*, const scene::Interior*) {
+                      const Inherited&) {
     return std::make_unique<shapes::Mesh>(subdivision_input(s, w, *where_));
   }
-  ShapePtr make_shape(const scene::Sweep& s, const Transform& w, const shading::Material*,
-                      const scene::Interior*) {
+  ShapePtr make_shape(const scene::Sweep& s, const Transform& w, const Inherited&) {
     return std::make_unique<shapes::Mesh>(sweep_input(s, w, *where_));
   }
-  ShapePtr make_shape(const scene::HeightField& h, const Transform& w, const shading::Material*,
-                      const scene::Interior*) {
+  ShapePtr make_shape(const scene::HeightField& h, const Transform& w, const Inherited&) {
     shapes::HeightGrid grid;
     if (!height_grid(h, grid)) return nullptr;
     return std::make_unique<shapes::HeightField>(std::move(grid), w, h.smooth, h.water_level);
   }
-  ShapePtr make_shape(const scene::Isosurface& s, const Transform& w, const shading::Material*,
-                      const scene::Interior*) {
+  ShapePtr make_shape(const scene::Isosurface& s, const Transform& w, const Inherited&) {
     if (!s.function) return nullptr;  // a function Strale cannot evaluate (the SDL reported it)
     shapes::IsosurfaceParams p;
     p.function = s.function;
@@ -307,34 +347,23 @@ class Builder {
     return wrap(std::make_unique<shapes::Isosurface>(std::move(p)), w);
   }
   // Not drawn yet; the SDL has reported each with its location (Scene::unsupported).
-  ShapePtr make_shape(const scene::Parametric&, const Transform&, const shading::Material*,
-                      const scene::Interior*) {
+  ShapePtr make_shape(const scene::Parametric&, const Transform&, const Inherited&) {
     return nullptr;
   }
-  ShapePtr make_shape(const scene::JuliaFractal&, const Transform&, const shading::Material*,
-                      const scene::Interior*) {
+  ShapePtr make_shape(const scene::JuliaFractal&, const Transform&, const Inherited&) {
     return nullptr;
   }
-  ShapePtr make_shape(const scene::Polynomial& p, const Transform& w, const shading::Material*,
-                      const scene::Interior*) {
-    // Unbounded: drawn without its clipped_by it would fill the picture, so it waits for it.
-    if (object_ && !object_->clipped_by.empty()) {
-      warn_once("polynomial surface with clipped_by (not drawn until clipped_by is)");
-      return nullptr;
-    }
+  ShapePtr make_shape(const scene::Polynomial& p, const Transform& w, const Inherited&) {
     return std::make_unique<shapes::Polynomial>(p.order, p.coefficients, w);
   }
-  ShapePtr make_shape(const scene::Ovus&, const Transform&, const shading::Material*,
-                      const scene::Interior*) {
+  ShapePtr make_shape(const scene::Ovus&, const Transform&, const Inherited&) {
     return nullptr;
   }
 
-  ShapePtr make_shape(const scene::Torus& t, const Transform& w, const shading::Material*,
-                      const scene::Interior*) {
+  ShapePtr make_shape(const scene::Torus& t, const Transform& w, const Inherited&) {
     return wrap(std::make_unique<shapes::Torus>(t.major, t.minor), w);
   }
-  ShapePtr make_shape(const scene::Blob& b, const Transform& w, const shading::Material*,
-                      const scene::Interior* i) {
+  ShapePtr make_shape(const scene::Blob& b, const Transform& w, const Inherited& in) {
     std::vector<shapes::BlobComponentShape> comps;
     std::vector<const scene::BlobComponent*> textured;
     for (const scene::BlobComponent& c : b.components) {
@@ -354,14 +383,13 @@ class Builder {
     auto blob =
         std::make_unique<shapes::Blob>(std::move(comps), b.threshold, int(textured.size()) + 1);
     // A component's texture moves with the component (its transform, then the blob's).
+    prim_->parts.clear();
     for (size_t k = 0; k < textured.size(); ++k)
-      blob->part(int(k + 1)).material =
-          material(textured[k]->texture.get(), i, textured[k]->transform.then(w));
+      prim_->parts.push_back(material(textured[k]->texture.get(), textured[k]->transform.then(w)));
     return wrap(std::move(blob), w);
   }
 
-  ShapePtr make_shape(const scene::BicubicPatch& b, const Transform& w, const shading::Material*,
-                      const scene::Interior*) {
+  ShapePtr make_shape(const scene::BicubicPatch& b, const Transform& w, const Inherited&) {
     shapes::PatchNet net;
     std::copy_n(b.points.begin(), std::min<size_t>(16, b.points.size()), net.begin());
     return std::make_unique<shapes::Mesh>(
@@ -380,30 +408,25 @@ class Builder {
     }
     return shapes::ProfileKind::Linear;
   }
-  ShapePtr make_shape(const scene::Prism& p, const Transform& w, const shading::Material*,
-                      const scene::Interior*) {
+  ShapePtr make_shape(const scene::Prism& p, const Transform& w, const Inherited&) {
     auto outline = shapes::closed_outlines(profile_kind(p.spline), p.points);
     if (outline.empty()) return nullptr;
     return wrap(std::make_unique<shapes::Prism>(std::move(outline), p.height1, p.height2,
                                                 p.sweep == scene::Prism::Sweep::Conic, p.open),
                 w);
   }
-  ShapePtr make_shape(const scene::Superellipsoid& s, const Transform& w, const shading::Material*,
-                      const scene::Interior*) {
+  ShapePtr make_shape(const scene::Superellipsoid& s, const Transform& w, const Inherited&) {
     return wrap(std::make_unique<shapes::Superellipsoid>(s.e, s.n), w);
   }
-  ShapePtr make_shape(const scene::Lathe& l, const Transform& w, const shading::Material*,
-                      const scene::Interior*) {
+  ShapePtr make_shape(const scene::Lathe& l, const Transform& w, const Inherited&) {
     auto profile = shapes::open_profile(profile_kind(l.spline), l.points);
     if (profile.empty()) return nullptr;
     return wrap(std::make_unique<shapes::Lathe>(std::move(profile)), w);
   }
-  ShapePtr make_shape(const scene::Sor& s, const Transform& w, const shading::Material*,
-                      const scene::Interior*) {
+  ShapePtr make_shape(const scene::Sor& s, const Transform& w, const Inherited&) {
     return wrap(std::make_unique<shapes::Sor>(s.points, s.open), w);
   }
-  ShapePtr make_shape(const scene::SphereSweep& s, const Transform& w, const shading::Material*,
-                      const scene::Interior*) {
+  ShapePtr make_shape(const scene::SphereSweep& s, const Transform& w, const Inherited&) {
     std::vector<Vec3> centers;
     std::vector<double> radii;
     for (const auto& b : s.spheres) {
@@ -482,12 +505,10 @@ class Builder {
   // the language already listed each use in Scene::unsupported, with its place.
   template <class S>
   requires requires { S::kName; }
-  ShapePtr make_shape(const S&, const Transform&, const shading::Material*,
-                      const scene::Interior*) {
+  ShapePtr make_shape(const S&, const Transform&, const Inherited&) {
     return nullptr;
   }
-  ShapePtr make_shape(const scene::Unsupported& u, const Transform&, const shading::Material*,
-                      const scene::Interior*) {
+  ShapePtr make_shape(const scene::Unsupported& u, const Transform&, const Inherited&) {
     warn_once(u.what);
     return nullptr;
   }
@@ -510,30 +531,11 @@ class Builder {
   shading::PigmentContext pigment_context_;
   std::set<std::string> warned_;
   const shading::Material* default_ = nullptr;
+  std::vector<std::unique_ptr<Primitive>> primitives_;  // indexed by Shape::tag
+  Primitive* prim_ = nullptr;  // of the object being made, for its parts' materials
   const scene::SourceLocation* where_ = nullptr;  // of the object being made, for errors
   const scene::Object* object_ = nullptr;         // the object being made
 };
-
-LightInfo make_light(const scene::Light& l, Builder& b) {
-  LightInfo li;
-  li.kind = l.kind;
-  li.location = l.location;
-  li.color = shading::Rgb(l.color);
-  li.shadowless = l.shadowless;
-  li.media_attenuation = l.media_attenuation;
-  li.fade_distance = l.fade_distance;
-  li.fade_power = l.fade_power;
-  Vec3 axis = l.point_at - l.location;
-  li.spot_axis = length(axis) > 0 ? normalize(axis) : Vec3{0, 0, 1};
-  li.direction = -li.spot_axis;
-  constexpr double deg = std::numbers::pi / 180;
-  li.cos_radius = std::cos(l.radius * deg);
-  li.cos_falloff = std::cos(l.falloff * deg);
-  li.tightness = l.tightness;
-  if (l.kind == scene::LightKind::Cylinder) b.warn_once("cylinder light (drawn as a spotlight)");
-  if (l.area) b.warn_once("area_light (drawn as a point light)");
-  return li;
-}
 
 }  // namespace
 
@@ -576,22 +578,22 @@ std::unique_ptr<RenderScene> build_scene(const scene::Scene& sc,
     if (warn) warn("unsupported feature: " + what);
   };
   out->atmosphere = Atmosphere(sc, sky_context);
-  for (const scene::Light& l : sc.lights) out->lights.push_back(make_light(l, b));
 
-  std::vector<const Shape*> finite;
-  for (const auto& obj : sc.objects) {
-    if (!obj) continue;
-    ShapePtr s = b.make(*obj, Transform{}, nullptr, nullptr);
-    if (!s) continue;
-    if (!obj->hollow && s->inside(sc.camera.location)) ++out->camera_inside;
-    if (s->bounds().is_finite())
-      finite.push_back(s.get());
-    else
-      out->unbounded.push_back(s.get());
-    out->roots.push_back(std::move(s));
+  std::vector<ShapePtr> roots;
+  for (const scene::Light& l : sc.lights) {
+    b.add_light(l, 0);
+    // looks_like: the light's visible body, placed at the light, casting no shadow.
+    if (l.looks_like) {
+      Inherited body;
+      body.no_shadow = true;
+      b.add_root(*l.looks_like, Transform::translate(l.location), body, roots);
+    }
   }
-  out->finite_count = finite.size();
-  out->bvh = accel::Bvh(std::move(finite));
+  for (const auto& obj : sc.objects)
+    if (obj) b.add_root(*obj, Transform{}, Inherited{}, roots);
+  out->geometry = SceneGeometry(std::move(roots), b.take_primitives());
+  for (const Primitive* p : out->geometry.enclosing(sc.camera.location))
+    out->camera_media.push(p->interior, p->hollow);
   return out;
 }
 

@@ -14,29 +14,18 @@ class BuiltQueries : public sdl::GeometryQueries {
   bool trace(const scene::ObjectPtr& object, const scene::Vec3& origin,
              const scene::Vec3& direction, scene::Vec3& point, scene::Vec3& normal) override {
     if (direction.x == 0 && direction.y == 0 && direction.z == 0) return false;
-    const RenderScene& rs = built(object);
     math::Ray ray{origin, direction};
-    shapes::Hit best;
-    double tmax = std::numeric_limits<double>::infinity();
-    bool found = false;
-    for (const auto& root : rs.roots) {
-      shapes::Hit h;
-      if (root->intersect(ray, shapes::kMinT, tmax, h)) {
-        best = h;
-        tmax = h.t;
-        found = true;
-      }
-    }
-    if (!found) return false;
-    point = ray.at(best.t);
-    normal = best.normal;
+    shapes::Hit hit;
+    if (!built(object).geometry.intersect(ray, shapes::kMinT,
+                                          std::numeric_limits<double>::infinity(), hit))
+      return false;
+    point = ray.at(hit.t);
+    normal = hit.normal;
     return true;
   }
 
   bool inside(const scene::ObjectPtr& object, const scene::Vec3& p) override {
-    for (const auto& root : built(object).roots)
-      if (root->inside(p)) return true;
-    return false;
+    return built(object).geometry.inside(p);
   }
 
  private:

@@ -1,12 +1,15 @@
-// The recursive ray tracer: nearest hits through the BVH and the unbounded shapes, POV-Ray's
-// local illumination with shadows, reflection, and transparency (filter / transmit, refraction by
-// the interior's ior), bounded by max_trace_level and adc_bailout.
+// The recursive ray tracer: nearest hits from the scene geometry, POV-Ray's local illumination
+// with shadows from every light's samples, reflection, and transparency (filter / transmit,
+// refraction between the media of the interior stack), bounded by max_trace_level and
+// adc_bailout.
 #pragma once
 
 #include <vector>
 
-#include "accel/bvh.h"
 #include "render/build.h"
+#include "render/primitive.h"
+#include "render/spawn.h"
+#include "render/surface_point.h"
 #include "shading/rgb.h"
 #include "shapes/shape.h"
 
@@ -24,37 +27,37 @@ struct TraceResult {
   double alpha = 1;  // 0 where only a transparent background is seen
 };
 
+enum class RayKind { Camera, Reflected, Transmitted };
+
 class Tracer {
  public:
   explicit Tracer(const RenderScene& scene);
 
-  enum class RayKind { Camera, Reflected, Transmitted };
   // Colour seen along a ray; level 1 is a primary ray, weight its contribution to the pixel.
-  // Camera rays skip no_image shapes, reflected rays no_reflection shapes.
-  // `inside`: how many solid (not hollow) objects the ray starts in; POV-Ray draws fog only
-  // along rays inside none. -1: a camera ray (the scene knows where the camera is).
+  // Camera rays skip no_image objects, reflected rays no_reflection ones. `media`: the
+  // interiors the ray starts in (null: a camera ray, in the camera's).
   TraceResult trace(const math::Ray& ray, int level, double weight, ThreadStats& st,
-                    RayKind kind = RayKind::Camera, int inside = -1);
-
-  // Nearest hit, or false. `primary` skips no_image shapes, `reflected` no_reflection ones.
-  bool nearest(const math::Ray& ray, double tmin, double tmax, shapes::Hit& hit, ThreadStats& st,
-               int skip_mode = 0) const;
+                    RayKind kind = RayKind::Camera, const InteriorStack* media = nullptr);
 
  private:
-  shading::Rgb shade(const math::Ray& ray, const shapes::Hit& hit, int level, double weight,
-                     ThreadStats& st, double& alpha, int inside);
-  // Fraction of the light that reaches p along the unit vector dir over distance dist.
-  shading::Rgb light_through(const math::Vec3& p, const math::Vec3& dir, double dist,
-                             size_t light_index, ThreadStats& st);
-  shading::Rgb light_colour_at(const LightInfo& l, const math::Vec3& p, math::Vec3& to_light,
-                               double& dist) const;
+  shading::Rgb shade(const math::Ray& ray, const SurfacePoint& sp, int level, double weight,
+                     ThreadStats& st, double& alpha, const InteriorStack& media);
+  // The diffuse and highlight light arriving from every light that reaches sp.
+  shading::Rgb direct_light(const math::Ray& ray, const SurfacePoint& sp, const shading::Rgb& pig,
+                            const InteriorStack& media, ThreadStats& st);
+  // One light's diffuse and highlight term for light colour lc arriving along to_light.
+  shading::Rgb local_terms(const SurfacePoint& sp, const math::Vec3& to_eye, const math::Vec3& to_light,
+                           const shading::Rgb& lc, const shading::Rgb& pig) const;
+  // Transmittance from p to one light sample (0: in shadow), with the light's shadow cache.
+  shading::Rgb shadow(const math::Vec3& p, const LightSample& s, size_t light_index,
+                      ThreadStats& st);
+  // The visible fraction of a light (per channel) from p: every sample, or POV-Ray's adaptive
+  // corners (render/light_visibility.cpp).
+  shading::Rgb visibility(const Light& l, size_t light_index, const math::Vec3& p,
+                          uint64_t jitter_key, ThreadStats& st);
 
   const RenderScene& scene_;
   std::vector<const shapes::Shape*> shadow_cache_;  // last opaque occluder per light
 };
-
-// Start distance for rays leaving a surface point: relative to the point's magnitude, so that
-// spawned rays never find the surface they leave.
-double spawn_epsilon(const math::Vec3& p);
 
 }  // namespace strale::render

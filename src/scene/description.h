@@ -303,7 +303,7 @@ struct Light {
   bool area = false;
   Vec3 axis1, axis2;
   int size1 = 0, size2 = 0;
-  int adaptive = 0;
+  std::optional<int> adaptive;  // unset: every light of the array is tested
   bool jitter = false, circular = false, orient = false;
   bool media_interaction = true, media_attenuation = false;
   bool area_illumination = false;

@@ -117,7 +117,6 @@ Value Interpreter::parse_light_mods(const Token& kw, scene::Light l) {
           fail(o, "expected an object in looks_like { }, found " + describe(o));
         }
         expect_rbrace(t);
-        note_unsupported(t, "light_source looks_like (counted, not rendered yet)");
         break;
       }
       case Kw::k_photons:

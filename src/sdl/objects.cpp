@@ -243,7 +243,6 @@ void Interpreter::parse_object_mods(scene::Object& o, const Token& kw) {
         // POV-Ray's statistics then count the object whole (a union is not split).
         bool clip = t.is(Kw::k_clipped_by);
         parse_clip_or_bound(o, t, clip);
-        if (clip) note_unsupported(t, "clipped_by (parsed, not drawn yet)");
         unsplit_.insert(&o);
         break;
       }

@@ -33,6 +33,12 @@ double metallic_fresnel(double cos_angle);
 // `reflection metallic` tints by the pigment.
 Rgb reflectivity(const scene::Finish& f, double cos_i, double ior, const Rgb& pigment);
 
+// What a surface of this colour lets through, per channel: filter tints by the colour, transmit
+// does not. Filter and transmit above 1 amplify, as in POV-Ray (advanced/bwstripe.pov).
+inline Rgb filtered(const scene::Color& c) {
+  return {c.f * c.r + c.t, c.f * c.g + c.t, c.f * c.b + c.t};
+}
+
 // Unpolarised dielectric Fresnel reflectance at cos_i for the relative index ior (inside over
 // outside); 1 under total internal reflection.
 double fresnel_dielectric(double cos_i, double ior);

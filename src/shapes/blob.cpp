@@ -10,18 +10,6 @@ namespace strale::shapes {
 
 namespace {
 
-// A leaf that only carries one component's material; never intersected itself.
-class BlobPart final : public Shape {
- public:
-  BlobPart() : Shape(ShapeKind::Blob) {}
-  bool intersect(const Ray&, double, double, Hit&) const override { return false; }
-  void intersect_all(const Ray&, double, std::vector<Hit>&) const override {}
-  BBox bounds() const override { return {}; }
-
- protected:
-  bool contains(const Vec3&) const override { return false; }
-};
-
 // Where a ray is inside {t : a t^2 + b t + c < 0} (a >= 0), clipped to [lo, hi].
 bool below_zero(double a, double b, double c, double lo, double hi, double& t0, double& t1) {
   if (a <= 1e-14 * (std::fabs(b) + std::fabs(c))) {  // the ray parallel to a cylinder's axis
@@ -49,7 +37,7 @@ bool below_zero(double a, double b, double c, double lo, double hi, double& t0, 
 
 Blob::Blob(std::vector<BlobComponentShape> components, double threshold, int part_count)
     : Shape(ShapeKind::Blob), threshold_(threshold) {
-  for (int k = 0; k < std::max(part_count, 1); ++k) parts_.push_back(std::make_unique<BlobPart>());
+  part_count = std::max(part_count, 1);
   for (const BlobComponentShape& in : components) {
     if (!(in.radius > 0) || in.strength == 0) continue;  // adds no field anywhere
     Comp c;
@@ -69,7 +57,7 @@ Blob::Blob(std::vector<BlobComponentShape> components, double threshold, int par
     c.strength = in.strength;
     c.transformed = !in.transform.is_identity();
     c.transform = in.transform;
-    c.part = in.part > 0 && in.part < int(parts_.size()) ? in.part : 0;
+    c.part = in.part > 0 && in.part < part_count ? in.part : 0;
     if (c.part) textured_ = true;
     Vec3 r{in.radius, in.radius, in.radius};
     BBox local{c.center - r, c.center + r};
@@ -82,15 +70,6 @@ Blob::Blob(std::vector<BlobComponentShape> components, double threshold, int par
 }
 
 Blob::~Blob() = default;
-
-void Blob::set_material_if_unset(const shading::Material* m) {
-  Shape::set_material_if_unset(m);
-  for (auto& p : parts_) p->set_material_if_unset(m);
-}
-
-void Blob::for_each_leaf(const std::function<void(Shape&)>& f) {
-  for (auto& p : parts_) f(*p);
-}
 
 double Blob::comp_field(const Comp& c, const Vec3& p, Vec3* g) const {
   Vec3 q = c.transformed ? c.transform.inverse_point(p) : p;
@@ -285,7 +264,8 @@ Hit Blob::make_hit(const Ray& ray, double t) const {
   Vec3 g = gradient(p);
   double len = length(g);
   h.normal = len > 0 ? -g / len : -normalize(ray.direction);
-  h.shape = parts_[size_t(textured_ ? strongest(p) : 0)].get();
+  h.shape = this;
+  h.part = uint32_t(textured_ ? strongest(p) : 0);
   return h;
 }
 

@@ -20,21 +20,18 @@ struct BlobComponentShape {
   double radius = 1, strength = 1;
   // Component space -> blob space; identity for most components.
   math::Transform transform;
-  int part = 0;  // the leaf whose material it wears (0: the blob's own)
+  int part = 0;  // the part whose material it wears (Hit::part; 0: the blob's own)
 };
 
 class Blob final : public Shape {
  public:
-  // `part_count` leaves carry the materials (part 0 is the blob's; components name theirs).
+  // `part_count` parts carry the materials (part 0 is the blob's; components name theirs).
   Blob(std::vector<BlobComponentShape> components, double threshold, int part_count = 1);
   ~Blob() override;
 
   bool intersect(const Ray& ray, double tmin, double tmax, Hit& hit) const override;
   void intersect_all(const Ray& ray, double tmin, std::vector<Hit>& out) const override;
   BBox bounds() const override { return bounds_; }
-  void set_material_if_unset(const shading::Material* m) override;
-  void for_each_leaf(const std::function<void(Shape&)>& f) override;
-  Shape& part(int k) { return *parts_[static_cast<size_t>(k)]; }
 
   // The summed field at a point of blob space, and its gradient.
   double field(const Vec3& p) const;
@@ -74,7 +71,6 @@ class Blob final : public Shape {
   std::vector<Comp> comps_;
   double threshold_;
   bool textured_ = false;  // some component wears its own material
-  std::vector<std::unique_ptr<Shape>> parts_;
   BBox bounds_;
 };
 

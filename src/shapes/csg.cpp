@@ -21,15 +21,6 @@ Csg::Csg(CsgOp op, std::vector<std::unique_ptr<Shape>> children)
   }
 }
 
-void Csg::set_material_if_unset(const shading::Material* m) {
-  Shape::set_material_if_unset(m);
-  for (auto& c : children_) c->set_material_if_unset(m);
-}
-
-void Csg::for_each_leaf(const std::function<void(Shape&)>& f) {
-  for (auto& c : children_) c->for_each_leaf(f);
-}
-
 bool Csg::keep(size_t from, const Vec3& p) const {
   for (size_t j = 0; j < children_.size(); ++j) {
     if (j == from) continue;

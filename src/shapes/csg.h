@@ -20,8 +20,6 @@ class Csg final : public Shape {
   bool intersect(const Ray& ray, double tmin, double tmax, Hit& hit) const override;
   void intersect_all(const Ray& ray, double tmin, std::vector<Hit>& out) const override;
   BBox bounds() const override { return bounds_; }
-  void set_material_if_unset(const shading::Material* m) override;
-  void for_each_leaf(const std::function<void(Shape&)>& f) override;
   CsgOp op() const { return op_; }
   const std::vector<std::unique_ptr<Shape>>& children() const { return children_; }
 

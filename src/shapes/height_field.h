@@ -29,11 +29,10 @@ class HeightField final : public Shape {
   bool intersect(const Ray& ray, double tmin, double tmax, Hit& hit) const override;
   void intersect_all(const Ray& ray, double tmin, std::vector<Hit>& out) const override;
   BBox bounds() const override { return mesh_->bounds(); }
-  void set_material_if_unset(const shading::Material* m) override {
-    Shape::set_material_if_unset(m);
-    mesh_->set_material_if_unset(m);
+  void set_tag(uint32_t t) override {
+    tag = t;
+    mesh_->set_tag(t);  // hits name the mesh
   }
-  void for_each_leaf(const std::function<void(Shape&)>& f) override { mesh_->for_each_leaf(f); }
   // The surface's height at (x, z) of the unit square, on the triangles drawn.
   double surface_height(double x, double z) const;
   std::size_t triangle_count() const { return mesh_->triangle_count(); }

@@ -3,9 +3,8 @@
 // over the triangles, flat or interpolated normals per triangle, and POV-Ray's inside test (a ray
 // from the point along inside_vector crosses the mesh an odd number of times).
 //
-// Per-triangle textures: each triangle names a part; a part is a leaf shape that only carries a
-// material, so the tracer finds the triangle's material through Hit::shape. Part 0 is the
-// mesh's own texture.
+// Per-triangle textures: each triangle names a part, which its hits carry in Hit::part; the
+// renderer's primitive gives each part its material. Part 0 is the mesh's own texture.
 #pragma once
 
 #include <array>
@@ -14,6 +13,7 @@
 #include <optional>
 #include <vector>
 
+#include "accel/bvh.h"
 #include "math/vec.h"
 #include "shapes/shape.h"
 
@@ -47,12 +47,10 @@ class Mesh final : public Shape {
   bool intersect(const Ray& ray, double tmin, double tmax, Hit& hit) const override;
   void intersect_all(const Ray& ray, double tmin, std::vector<Hit>& out) const override;
   BBox bounds() const override { return bounds_; }
-  void set_material_if_unset(const shading::Material* m) override;
-  void for_each_leaf(const std::function<void(Shape&)>& f) override;
+  // The mesh interpolated the triangle's uv_vectors into the hit; (0, 0) where none were given.
+  Vec2 surface_uv(const Vec3&, const Vec3&, const Hit& hit) const override { return hit.uv; }
 
-  // The leaf that carries part k's material (k < part_count()).
-  Shape& part(std::uint32_t k) { return *parts_[k]; }
-  std::uint32_t part_count() const { return static_cast<std::uint32_t>(parts_.size()); }
+  std::uint32_t part_count() const { return part_count_; }
   std::size_t triangle_count() const { return tris_.size(); }
 
   // Nearest hit with its triangle (in the input's order, after degenerate ones are dropped),
@@ -71,19 +69,11 @@ class Mesh final : public Shape {
   bool contains(const Vec3& p) const override;
 
  private:
-  struct Node {
-    BBox box;
-    std::uint32_t first = 0;  // leaf: first triangle; inner: index of the right child
-    std::uint32_t count = 0;  // triangles in a leaf; 0 for inner nodes
-  };
   struct Tri {  // precomputed for the intersection test, in BVH order
     Vec3 a, e1, e2;
     std::uint32_t source;  // index into tris_
   };
   void build_bvh();
-  std::uint32_t build_node(std::vector<std::uint32_t>& order, std::vector<BBox>& boxes,
-                           std::vector<Vec3>& centroids, std::uint32_t begin, std::uint32_t end,
-                           int depth);
   // Visits every triangle whose leaf box the ray enters before `tmax` (which f may lower).
   template <class F>
   void traverse(const Ray& ray, double tmin, double& tmax, F&& f) const;
@@ -95,8 +85,8 @@ class Mesh final : public Shape {
   std::vector<MeshTriangle> tris_;
   std::vector<Vec3> flat_normals_;
   std::vector<Tri> bvh_tris_;
-  std::vector<Node> nodes_;
-  std::vector<std::unique_ptr<Shape>> parts_;
+  accel::Bvh bvh_;
+  std::uint32_t part_count_ = 1;
   std::optional<Vec3> inside_vector_;
   BBox bounds_;
 };

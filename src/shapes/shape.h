@@ -3,17 +3,13 @@
 #pragma once
 
 #include <algorithm>
-#include <functional>
+#include <cstdint>
 #include <vector>
 
 #include "math/bbox.h"
 #include "math/matrix.h"
 #include "math/ray.h"
 #include "math/vec.h"
-
-namespace strale::shading {
-struct Material;
-}
 
 namespace strale::shapes {
 
@@ -31,7 +27,10 @@ inline constexpr double kMinT = 1e-6;
 struct Hit {
   double t = 0;
   Vec3 normal;                   // world space, unit length, the shape's outward side
-  const Shape* shape = nullptr;  // the leaf that was hit (carries the material)
+  const Shape* shape = nullptr;  // the leaf that was hit (Shape::tag names its primitive)
+  // Which of the leaf's parts was hit: a mesh triangle's texture, a blob component's; 0 for
+  // every other shape.
+  uint32_t part = 0;
   // For uv mapping, which is worked out only for the hit that is shaded (Shape::surface_uv):
   // the leaf's space -> world when the leaf sits in a Transformed wrapper, and the uv that
   // meshes interpolate anyway.
@@ -91,10 +90,6 @@ class Shape {
   bool inside(const Vec3& p) const { return contains(p) != inverted; }
   // World-space bounds; infinite in some axis for unbounded shapes.
   virtual BBox bounds() const = 0;
-  // Sets the material of this shape and, for containers, of every leaf without one.
-  virtual void set_material_if_unset(const shading::Material* m) {
-    if (!material) material = m;
-  }
   // POV-Ray's uv coordinates of a hit on this leaf; `local` is the hit point in the leaf's own
   // space. Shapes without a uv parametrisation give the world point's x and y, as POV-Ray 3.7
   // does (a plane with uv_mapping shows its pattern as if at (x, y, 0)).
@@ -105,16 +100,14 @@ class Shape {
   Vec2 uv_of(const Hit& hit, const Vec3& world) const {
     return surface_uv(hit.frame ? hit.frame->inverse_point(world) : world, world, hit);
   }
-  // Visits every leaf (the shapes that appear in Hit::shape).
-  virtual void for_each_leaf(const std::function<void(Shape&)>& f) { f(*this); }
 
-  const shading::Material* material = nullptr;
+  // Names the primitive (material, interior, flags: render/primitive.h) this shape's hits belong
+  // to; set by the renderer's creation step. Wrappers pass it to the shape their hits name
+  // (a CSG's children keep their own). Shapes never read it.
+  virtual void set_tag(uint32_t t) { tag = t; }
+
   bool inverted = false;
-  bool no_shadow = false;
-  bool no_reflection = false;
-  bool no_image = false;
-  bool hollow = false;  // fog goes on inside it (render/tracer.cpp)
-  int light_group = 0;  // lit only by this light_group's lights (render/build.h); 0: none
+  uint32_t tag = 0;
 
  protected:
   virtual bool contains(const Vec3& p) const = 0;

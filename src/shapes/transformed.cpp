@@ -22,11 +22,6 @@ Transformed::Transformed(std::unique_ptr<Shape> child, const math::Transform& tr
   bounds_ = transform_bounds(child_->bounds(), transform_);
 }
 
-void Transformed::set_material_if_unset(const shading::Material* m) {
-  Shape::set_material_if_unset(m);
-  child_->set_material_if_unset(m);
-}
-
 bool Transformed::intersect(const Ray& ray, double tmin, double tmax, Hit& hit) const {
   if (!child_->intersect(to_local(ray), tmin, tmax, hit)) return false;
   hit.normal = normalize(transform_.normal(hit.normal));

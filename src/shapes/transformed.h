@@ -17,8 +17,10 @@ class Transformed final : public Shape {
   bool intersect(const Ray& ray, double tmin, double tmax, Hit& hit) const override;
   void intersect_all(const Ray& ray, double tmin, std::vector<Hit>& out) const override;
   BBox bounds() const override { return bounds_; }
-  void set_material_if_unset(const shading::Material* m) override;
-  void for_each_leaf(const std::function<void(Shape&)>& f) override { child_->for_each_leaf(f); }
+  void set_tag(uint32_t t) override {
+    tag = t;
+    child_->set_tag(t);  // hits name the wrapped shape
+  }
   const Shape& child() const { return *child_; }
 
  protected:

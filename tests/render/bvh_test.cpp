@@ -48,6 +48,32 @@ bool brute(const RandomScene& s, const Ray& r, double tmax, shapes::Hit& best) {
   return found;
 }
 
+// The BVH over the shapes' boxes, asked as the scene asks it.
+struct ShapeBvh {
+  std::vector<const shapes::Shape*> shapes;
+  accel::Bvh bvh;
+  explicit ShapeBvh(const std::vector<const shapes::Shape*>& in) {
+    std::vector<math::BBox> boxes;
+    for (const auto* s : in) boxes.push_back(s->bounds());
+    bvh = accel::Bvh(boxes);
+    for (uint32_t k : bvh.order()) shapes.push_back(in[k]);
+  }
+  bool intersect(const Ray& r, double tmin, double tmax, shapes::Hit& h) const {
+    return bvh.nearest(accel::RayInfo(r), tmin, tmax, [&](uint32_t slot, double& hi) {
+      if (!shapes[slot]->intersect(r, tmin, hi, h)) return false;
+      hi = h.t;
+      return true;
+    });
+  }
+  bool occluded(const Ray& r, double tmin, double tmax) const {
+    shapes::Hit h;
+    return bvh.any(accel::RayInfo(r), tmin, tmax,
+                   [&](uint32_t slot) { return shapes[slot]->intersect(r, tmin, tmax, h); });
+  }
+  int depth() const { return bvh.depth(); }
+  math::BBox bounds() const { return bvh.bounds(); }
+};
+
 }  // namespace
 
 class BvhRandom : public ::testing::TestWithParam<int> {};
@@ -55,7 +81,7 @@ class BvhRandom : public ::testing::TestWithParam<int> {};
 TEST_P(BvhRandom, NearestHitEqualsBruteForce) {
   const int n = GetParam();
   RandomScene s = make_scene(1234 + n, n);
-  accel::Bvh bvh(s.ptrs);
+  ShapeBvh bvh(s.ptrs);
   std::mt19937 rng(99 + n);
   std::uniform_real_distribution<double> pos(-15, 15), dir(-1, 1);
   int hits = 0;
@@ -64,17 +90,15 @@ TEST_P(BvhRandom, NearestHitEqualsBruteForce) {
     if (i % 50 == 0) r.direction = {0, 0, 1};  // axis-parallel rays: infinite 1/d
     shapes::Hit a, b;
     bool fa = brute(s, r, math::BBox::kInf, a);
-    bool fb = bvh.intersect(accel::RayInfo(r), shapes::kMinT, math::BBox::kInf, b, nullptr);
+    bool fb = bvh.intersect(r, shapes::kMinT, math::BBox::kInf, b);
     ASSERT_EQ(fa, fb) << "ray " << i;
     if (fa) {
       ++hits;
       EXPECT_EQ(a.t, b.t);
       EXPECT_EQ(a.shape, b.shape);
       // Any-hit agrees too, on the segment up to just past the nearest hit.
-      auto any = [](const shapes::Hit&, const shapes::Shape*) { return true; };
-      EXPECT_TRUE(
-          bvh.occluded(accel::RayInfo(r), shapes::kMinT, a.t * 1.0001 + 1e-9, any, nullptr));
-      EXPECT_FALSE(bvh.occluded(accel::RayInfo(r), shapes::kMinT, a.t * 0.9999, any, nullptr));
+      EXPECT_TRUE(bvh.occluded(r, shapes::kMinT, a.t * 1.0001 + 1e-9));
+      EXPECT_FALSE(bvh.occluded(r, shapes::kMinT, a.t * 0.9999));
     }
   }
   if (n >= 64) {
@@ -86,7 +110,7 @@ INSTANTIATE_TEST_SUITE_P(Sizes, BvhRandom, ::testing::Values(1, 2, 7, 64, 500));
 
 TEST(Bvh, TreeIsShallowAndBoundsEverything) {
   RandomScene s = make_scene(7, 1000);
-  accel::Bvh bvh(s.ptrs);
+  ShapeBvh bvh(s.ptrs);
   EXPECT_LT(bvh.depth(), 40);
   math::BBox all;
   for (const auto* p : s.ptrs) all.extend(p->bounds());
@@ -95,9 +119,9 @@ TEST(Bvh, TreeIsShallowAndBoundsEverything) {
 }
 
 TEST(Bvh, EmptyNeverHits) {
-  accel::Bvh bvh(std::vector<const shapes::Shape*>{});
+  ShapeBvh bvh(std::vector<const shapes::Shape*>{});
   shapes::Hit h;
-  EXPECT_FALSE(bvh.intersect(accel::RayInfo({{0, 0, 0}, {0, 0, 1}}), 0, 1e30, h, nullptr));
+  EXPECT_FALSE(bvh.intersect({{0, 0, 0}, {0, 0, 1}}, 0, 1e30, h));
 }
 
 TEST(Bvh, ManyCoincidentShapesStayTraversable) {
@@ -107,11 +131,10 @@ TEST(Bvh, ManyCoincidentShapesStayTraversable) {
     owned.push_back(std::make_unique<shapes::Sphere>(Vec3{0, 0, 0}, 1 + (i % 3) * 1e-9));
     ptrs.push_back(owned.back().get());
   }
-  accel::Bvh bvh(ptrs);
+  ShapeBvh bvh(ptrs);
   EXPECT_LT(bvh.depth(), 128);
   shapes::Hit h;
-  ASSERT_TRUE(
-      bvh.intersect(accel::RayInfo({{0, 0, -5}, {0, 0, 1}}), shapes::kMinT, 1e30, h, nullptr));
+  ASSERT_TRUE(bvh.intersect({{0, 0, -5}, {0, 0, 1}}, shapes::kMinT, 1e30, h));
   EXPECT_NEAR(h.t, 4, 1e-8);
 }
 

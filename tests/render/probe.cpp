@@ -80,14 +80,15 @@ int main(int argc, char** argv) {
     render::CameraModel::pixel_to_uv(x + 0.5, y + 0.5, opt.width, opt.height, u, v);
     math::Ray ray = rs->camera.ray(u, v);
     shapes::Hit h;
-    if (tr.nearest(ray, 0, 1e30, h, ts)) {
+    if (rs->geometry.intersect(ray, 0, 1e30, h)) {
       math::Vec3 p = ray.at(h.t);
       std::printf("hit t=%g at <%g,%g,%g> n=<%g,%g,%g> kind %s\n", h.t, p.x, p.y, p.z, h.normal.x,
                   h.normal.y, h.normal.z, shapes::shape_kind_name(h.shape->kind()));
       for (const auto& l : rs->lights) {
-        math::Vec3 d = normalize(l.location - p);
+        render::LightSample c = l.center(p);
+        math::Vec3 d = c.to_light;
         shapes::Hit s;
-        if (tr.nearest({p, d}, render::spawn_epsilon(p), length(l.location - p), s, ts)) {
+        if (rs->geometry.intersect({p, d}, render::spawn_epsilon(p), c.dist, s)) {
           math::Vec3 q = p + d * s.t;
           std::printf("  shadow hit t=%g at <%g,%g,%g> kind %s\n", s.t, q.x, q.y, q.z,
                       shapes::shape_kind_name(s.shape->kind()));

@@ -175,12 +175,10 @@ TEST(Blob, ComponentMaterialsByStrongestField) {
   Blob b({sphere({-2, 0, 0}, 1.5, 1), right}, 0.3, 2);
   Hit h;
   ASSERT_TRUE(b.intersect({{-10, 0, 0}, {1, 0, 0}}, kMinT, BBox::kInf, h));
-  EXPECT_EQ(h.shape, &b.part(0));
+  EXPECT_EQ(h.shape, &b);
+  EXPECT_EQ(h.part, 0u);
   ASSERT_TRUE(b.intersect({{10, 0, 0}, {-1, 0, 0}}, kMinT, BBox::kInf, h));
-  EXPECT_EQ(h.shape, &b.part(1));
-  int leaves = 0;
-  b.for_each_leaf([&](Shape&) { ++leaves; });
-  EXPECT_EQ(leaves, 2);
+  EXPECT_EQ(h.part, 1u);
 }
 
 }  // namespace

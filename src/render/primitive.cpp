@@ -1,0 +1,43 @@
+#include "render/primitive.h"
+
+#include <cmath>
+
+namespace strale::render {
+
+shading::Rgb Interior::fade(double d) const {
+  if (!fades() || !(d > 0)) return {1, 1, 1};
+  // POV-Ray 3.7: the light keeps 1 / (1 + (d / fade_distance)^fade_power) of itself, the rest
+  // turning to fade_color (measured: tests/render/pov/fade.pov).
+  double keep = 1 / (1 + std::pow(d / fade_distance, fade_power));
+  return shading::Rgb(keep, keep, keep) + fade_color * (1 - keep);
+}
+
+bool InteriorStack::contains(const Interior* i) const {
+  for (int k = 0; k < n_; ++k)
+    if (entries_[k].interior == i) return true;
+  return false;
+}
+
+void InteriorStack::push(const Interior* i, bool hollow) {
+  if (n_ == kMax) return;
+  entries_[n_++] = {i, hollow};
+  if (!hollow) ++solids_;
+}
+
+void InteriorStack::remove(const Interior* i) {
+  for (int k = n_ - 1; k >= 0; --k) {
+    if (entries_[k].interior != i) continue;
+    if (!entries_[k].hollow) --solids_;
+    for (int j = k; j + 1 < n_; ++j) entries_[j] = entries_[j + 1];
+    --n_;
+    return;
+  }
+}
+
+const Interior& InteriorStack::medium_without(const Interior* i) const {
+  for (int k = n_ - 1; k >= 0; --k)
+    if (entries_[k].interior != i) return *entries_[k].interior;
+  return kVacuum;
+}
+
+}  // namespace strale::render

@@ -1,0 +1,125 @@
+#include "render/scene_geometry.h"
+
+#include "render/spawn.h"
+#include "shading/lighting.h"
+
+namespace strale::render {
+
+using math::Ray;
+using shapes::Hit;
+using shapes::Shape;
+
+SceneGeometry::SceneGeometry(std::vector<std::unique_ptr<Shape>> roots,
+                             std::vector<std::unique_ptr<Primitive>> primitives)
+    : roots_(std::move(roots)), primitives_(std::move(primitives)) {
+  std::vector<const Shape*> finite;
+  std::vector<math::BBox> boxes;
+  for (const auto& s : roots_) {
+    math::BBox b = s->bounds();
+    if (b.is_finite()) {
+      finite.push_back(s.get());
+      boxes.push_back(b);
+    } else {
+      unbounded_.push_back(s.get());
+    }
+  }
+  bvh_ = accel::Bvh(boxes);
+  for (uint32_t k : bvh_.order()) finite_.push_back(finite[k]);
+}
+
+bool SceneGeometry::visible(const Hit& h, RayMask mask) const {
+  const Primitive& p = primitive(h);
+  switch (mask) {
+    case RayMask::None:
+      return true;
+    case RayMask::Camera:
+      return !p.no_image;
+    case RayMask::Reflected:
+      return !p.no_reflection;
+    case RayMask::Shadow:
+      return !p.no_shadow;
+  }
+  return true;
+}
+
+bool SceneGeometry::intersect(const Ray& ray, double tmin, double tmax, Hit& hit, RayMask mask,
+                              shapes::TestCounters* counters) const {
+  auto test = [&](const Shape* s, double lo, double& hi, Hit& out) {
+    if (counters) ++counters->tests[int(s->kind())];
+    if (!s->intersect(ray, lo, hi, out)) return false;
+    if (counters) ++counters->hits[int(s->kind())];
+    hi = out.t;
+    return true;
+  };
+  // A surface the mask hides is passed by asking again beyond it; rare, so done by re-querying.
+  double lo = tmin;
+  for (int guard = 0; guard < 64; ++guard) {
+    double hi = tmax;
+    bool found = false;
+    for (const Shape* s : unbounded_)
+      if (test(s, lo, hi, hit)) found = true;
+    accel::RayInfo ri(ray);
+    long long* boxes = counters ? &counters->bbox_tests : nullptr;
+    if (bvh_.nearest(
+            ri, lo, hi, [&](uint32_t slot, double& h) { return test(finite_[slot], lo, h, hit); },
+            boxes))
+      found = true;
+    if (!found || visible(hit, mask)) return found;
+    lo = hit.t;
+  }
+  return false;
+}
+
+bool SceneGeometry::occluded(const Ray& ray, double tmin, double tmax,
+                             const BlockFilter& block,
+                             shapes::TestCounters* counters) const {
+  Hit h;
+  auto test = [&](const Shape* s) {
+    if (counters) ++counters->tests[int(s->kind())];
+    if (!s->intersect(ray, tmin, tmax, h)) return false;
+    if (counters) ++counters->hits[int(s->kind())];
+    return visible(h, RayMask::Shadow) && block(h, *s);
+  };
+  for (const Shape* s : unbounded_)
+    if (test(s)) return true;
+  accel::RayInfo ri(ray);
+  return bvh_.any(
+      ri, tmin, tmax, [&](uint32_t slot) { return test(finite_[slot]); },
+      counters ? &counters->bbox_tests : nullptr);
+}
+
+shading::Rgb SceneGeometry::transmittance(const Ray& ray, double tmin, double tmax,
+                                          shapes::TestCounters* counters) const {
+  shading::Rgb f{1, 1, 1};
+  Hit h;
+  double lo = tmin;
+  // Each surface in order along the segment filters what passes (a bounded walk: a ray through
+  // thousands of panes keeps only what is still visible).
+  for (int guard = 0; guard < 1024; ++guard) {
+    if (!intersect(ray, lo, tmax, h, RayMask::Shadow, counters)) break;
+    math::Vec3 at = ray.at(h.t);
+    lo = h.t + spawn_epsilon(at);
+    const shading::Material& m = primitive(h).material_of(h.part);
+    if (m.opaque) return {};
+    f = f * shading::filtered(pigment_at(m, h, at));
+    if (f.max() <= 0) return {};
+  }
+  return f;
+}
+
+bool SceneGeometry::inside(const math::Vec3& p, bool solid_only) const {
+  for (const auto& r : roots_) {
+    if (solid_only && primitives_[r->tag]->hollow) continue;
+    if (r->inside(p)) return true;
+  }
+  return false;
+}
+
+std::vector<const Primitive*> SceneGeometry::enclosing(const math::Vec3& p) const {
+  std::vector<const Primitive*> out;
+  for (const auto& r : roots_)
+    if (r->inside(p)) out.push_back(primitives_[r->tag].get());
+  return out;
+}
+
+}  // namespace strale::render
