@@ -62,3 +62,10 @@ if(TARGET strale_sdl)
                         GTest::gtest_main)
   gtest_discover_tests(render_atmosphere_test)
 endif()
+
+# The render core against closed forms (core_test.cpp): nested interiors, area lights, clipping.
+if(TARGET strale_sdl)
+  add_executable(render_core_test core_test.cpp)
+  target_link_libraries(render_core_test PRIVATE strale_render strale_sdl GTest::gtest_main)
+  gtest_discover_tests(render_core_test)
+endif()
