@@ -9,7 +9,7 @@ namespace strale::render {
 
 namespace {
 
-class BuiltQueries : public sdl::GeometryQueries {
+class BuiltQueries : public scene::GeometryQueries {
  public:
   bool trace(const scene::ObjectPtr& object, const scene::Vec3& origin,
              const scene::Vec3& direction, scene::Vec3& point, scene::Vec3& normal) override {
@@ -50,7 +50,7 @@ class BuiltQueries : public sdl::GeometryQueries {
 
 }  // namespace
 
-std::shared_ptr<sdl::GeometryQueries> make_geometry_queries() {
+std::shared_ptr<scene::GeometryQueries> make_geometry_queries() {
   return std::make_shared<BuiltQueries>();
 }
 

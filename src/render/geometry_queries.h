@@ -4,11 +4,11 @@
 
 #include <memory>
 
-#include "sdl/parse.h"
+#include "scene/queries.h"
 
 namespace strale::render {
 
-// A fresh implementation; give it to sdl::ParseOptions::geometry.
-std::shared_ptr<sdl::GeometryQueries> make_geometry_queries();
+// A fresh implementation; give it to sdl::ParseOptions::geometry (scene/queries.h).
+std::shared_ptr<scene::GeometryQueries> make_geometry_queries();
 
 }  // namespace strale::render

@@ -1,4 +1,4 @@
-// The renderer's side of sdl::PigmentQueries. The scene language keeps no pattern mathematics
+// The renderer's side of scene::PigmentQueries. The scene language keeps no pattern mathematics
 // of its own (docs/architecture.md: sdl never links shading), so it asks here, as trace() asks
 // geometry_queries.cpp. A pigment function is a shading::Pigment; a pattern function is the
 // pattern's value at the pattern-space point, after its turbulence and through its wave.
@@ -90,7 +90,7 @@ class PatternFunction : public functions::ExternalFunction {
   std::unique_ptr<shading::Pigment> inner_;
 };
 
-class Queries : public sdl::PigmentQueries {
+class Queries : public scene::PigmentQueries {
  public:
   std::shared_ptr<const functions::ExternalFunction> pattern_function(
       const scene::PigmentPtr& pattern) override {
@@ -104,7 +104,7 @@ class Queries : public sdl::PigmentQueries {
 
 }  // namespace
 
-std::shared_ptr<sdl::PigmentQueries> make_pigment_queries() {
+std::shared_ptr<scene::PigmentQueries> make_pigment_queries() {
   return std::make_shared<Queries>();
 }
 

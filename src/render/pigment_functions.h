@@ -4,11 +4,11 @@
 
 #include <memory>
 
-#include "sdl/parse.h"
+#include "scene/queries.h"
 
 namespace strale::render {
 
 // A fresh implementation; give it to sdl::ParseOptions::pigments.
-std::shared_ptr<sdl::PigmentQueries> make_pigment_queries();
+std::shared_ptr<scene::PigmentQueries> make_pigment_queries();
 
 }  // namespace strale::render

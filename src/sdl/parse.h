@@ -9,34 +9,14 @@
 
 #include "functions/external.h"
 #include "scene/description.h"
+#include "scene/queries.h"
 
 namespace strale::sdl {
 
-// Ray and point tests against an object at parse time (trace() and inside()). The scene language
-// knows nothing of rendering: the application supplies an implementation (src/render has one).
-struct GeometryQueries {
-  virtual ~GeometryQueries() = default;
-  // The nearest intersection of origin + t * direction (t > 0) with the object, its outward
-  // unit normal; false when the ray misses.
-  virtual bool trace(const scene::ObjectPtr& object, const scene::Vec3& origin,
-                     const scene::Vec3& direction, scene::Vec3& point, scene::Vec3& normal) = 0;
-  // Whether the point is inside the solid object (honouring inverse).
-  virtual bool inside(const scene::ObjectPtr& object, const scene::Vec3& point) = 0;
-};
-
-// Pattern and pigment functions (function { pattern { } } and function { pigment { } }): the
-// renderer's pattern code evaluates them, as its shapes answer trace(), so the scene language
-// needs no copy of the pattern mathematics (src/render has the implementation).
-struct PigmentQueries {
-  virtual ~PigmentQueries() = default;
-  // f(x, y, z): the pattern's value (1 component; 0..1, list patterns their entry number), with
-  // the pattern's transforms, turbulence and wave; its colour and pigment maps are ignored.
-  virtual std::shared_ptr<const functions::ExternalFunction> pattern_function(
-      const scene::PigmentPtr& pattern) = 0;
-  // f(x, y, z): the pigment's colour at the point (5 components: r, g, b, filter, transmit).
-  virtual std::shared_ptr<const functions::ExternalFunction> pigment_function(
-      const scene::PigmentPtr& pigment) = 0;
-};
+// The renderer answers trace(), inside() and the pattern and pigment functions through these
+// interfaces (scene/queries.h), which both sides see.
+using GeometryQueries = scene::GeometryQueries;
+using PigmentQueries = scene::PigmentQueries;
 
 struct ParseOptions {
   std::vector<std::string> library_paths;  // +L paths in order, then Strale's own include dir last
