@@ -6,8 +6,15 @@ namespace strale::render {
 
 shading::Rgb Interior::fade(double d) const {
   if (!fades() || !(d > 0)) return {1, 1, 1};
-  // POV-Ray 3.7: the light keeps 1 / (1 + (d / fade_distance)^fade_power) of itself, the rest
-  // turning to fade_color (measured: tests/render/pov/fade.pov).
+  // As POV-Ray 3.7 computes it (measured: tests/render/pov/fade.pov). From fade_power 1000 on,
+  // each channel decays exponentially, slower where fade_color is brighter.
+  if (fade_power >= 1000) {
+    double k = d / fade_distance;
+    return {std::exp(-k * (1 - fade_color.r)), std::exp(-k * (1 - fade_color.g)),
+            std::exp(-k * (1 - fade_color.b))};
+  }
+  // Else the light keeps 1 / (1 + (d / fade_distance)^fade_power) of itself and the rest turns
+  // to fade_color.
   double keep = 1 / (1 + std::pow(d / fade_distance, fade_power));
   return shading::Rgb(keep, keep, keep) + fade_color * (1 - keep);
 }

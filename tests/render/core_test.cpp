@@ -165,3 +165,23 @@ plane { y, 0 pigment { rgb 1 } finish { ambient 0 diffuse 1 } }
   EXPECT_NEAR(trace(*rs, Ray{{0, 10, 0.01}, {0, -1, 0}}).r, 1, 1e-9);    // the body, glowing
   EXPECT_NEAR(trace(*rs, Ray{{0.01, 3, 0}, {0, -1, 0}}).r, 1, 1e-4);     // lit beneath it
 }
+
+TEST(InteriorFade, AsPovRayMeasured) {
+  // tests/render/pov/fade.pov: a slab of thickness d, fade_distance 1, fade_color <0.2,0.4,0.6>.
+  struct Case {
+    double power, d, r, g, b;
+  } cases[] = {{1, 0.5, 0.730, 0.799, 0.863},  {1, 2, 0.468, 0.597, 0.730},
+               {2, 0.5, 0.839, 0.880, 0.922},  {2, 2, 0.361, 0.521, 0.680},
+               {1001, 0.5, 0.672, 0.738, 0.815}, {1001, 2, 0.202, 0.301, 0.451}};
+  for (const Case& c : cases) {
+    render::Interior in;
+    in.fade_distance = 1;
+    in.fade_power = c.power;
+    in.fade_color = {0.2, 0.4, 0.6};
+    shading::Rgb f = in.fade(c.d);
+    // POV-Ray's values went through 8-bit sRGB: a few thousandths.
+    EXPECT_NEAR(f.r, c.r, 0.004) << c.power << " " << c.d;
+    EXPECT_NEAR(f.g, c.g, 0.004) << c.power << " " << c.d;
+    EXPECT_NEAR(f.b, c.b, 0.004) << c.power << " " << c.d;
+  }
+}
