@@ -28,21 +28,8 @@ bool Clipped::kept(const Vec3& p) const {
 }
 
 bool Clipped::intersect(const Ray& ray, double tmin, double tmax, Hit& hit) const {
-  // The nearest hit that survives: hits in order until one lies inside every clip.
-  thread_local std::vector<Hit> hits;
-  std::vector<Hit> local;
-  local.swap(hits);  // re-entrancy: a clipped shape inside a clipped shape gets its own buffer
-  local.clear();
-  child_->intersect_all(ray, tmin, local);
-  bool found = false;
-  for (const Hit& h : local) {
-    if (h.t >= tmax || !kept(ray.at(h.t))) continue;
-    hit = h;
-    tmax = h.t;
-    found = true;
-  }
-  local.swap(hits);
-  return found;
+  return nearest_kept(
+      *child_, ray, tmin, tmax, [&](const Hit& h) { return kept(ray.at(h.t)); }, hit);
 }
 
 void Clipped::intersect_all(const Ray& ray, double tmin, std::vector<Hit>& out) const {

@@ -42,22 +42,14 @@ bool Csg::intersect(const Ray& ray, double tmin, double tmax, Hit& hit) const {
     }
     return found;
   }
-  // Filtered operations: walk every child's hits in order and keep the nearest survivor.
-  thread_local std::vector<Hit> hits;
-  std::vector<Hit> local;
-  local.swap(hits);  // re-entrancy: nested CSG gets its own buffer
+  // Filtered operations: every child's nearest hit that survives the others; the nearest of those.
   for (size_t i = 0; i < children_.size(); ++i) {
-    local.clear();
-    children_[i]->intersect_all(ray, tmin, local);
-    for (const Hit& h : local) {
-      if (h.t >= tmax) continue;
-      if (!keep(i, ray.at(h.t))) continue;
-      hit = h;
-      tmax = h.t;
+    auto survives = [&](const Hit& h) { return keep(i, ray.at(h.t)); };
+    if (nearest_kept(*children_[i], ray, tmin, tmax, survives, hit)) {
+      tmax = hit.t;
       found = true;
     }
   }
-  local.swap(hits);
   return found;
 }
 

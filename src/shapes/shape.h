@@ -129,6 +129,27 @@ bool nearest_hit(Gather&& gather, Hit& hit) {
   return true;
 }
 
+// The nearest of a shape's hits in (tmin, tmax) that keep(hit) accepts: CSG and clipped_by
+// filter a child's hits by inside tests. Re-entrant (a filtered shape inside another).
+template <class Keep>
+bool nearest_kept(const Shape& s, const Ray& ray, double tmin, double tmax, Keep&& keep,
+                  Hit& hit) {
+  thread_local std::vector<Hit> buf;
+  std::vector<Hit> local;
+  local.swap(buf);  // a nested call finds the buffer empty and makes its own
+  local.clear();
+  s.intersect_all(ray, tmin, local);
+  bool found = false;
+  for (const Hit& h : local) {
+    if (h.t >= tmax || !keep(h)) continue;
+    hit = h;
+    tmax = h.t;
+    found = true;
+  }
+  local.swap(buf);
+  return found;
+}
+
 // For shapes that visit their crossings in ascending t (blob, superellipsoid, sphere_sweep):
 // `visit(lo, hi, f)` calls f(t) for each crossing in (lo, hi) until f returns false, and
 // `make(t)` builds the hit there. The nearest hit, and every hit beyond tmin.
