@@ -47,8 +47,8 @@ class Bvh {
   template <class Leaf>
   bool nearest(const RayInfo& ri, double tmin, double& tmax, Leaf&& leaf,
                long long* box_tests = nullptr) const;
-  // Any-hit walk: calls visit(slot) for every slot whose box the ray meets in (tmin, tmax) until
-  // visit returns true (then returns true).
+  // Any-hit walk: calls visit(slot) for slots whose boxes the ray meets in (tmin, tmax), nearest
+  // boxes first, until visit returns true (then returns true).
   template <class Visit>
   bool any(const RayInfo& ri, double tmin, double tmax, Visit&& visit,
            long long* box_tests = nullptr) const;
@@ -83,8 +83,10 @@ bool Bvh::nearest(const RayInfo& ri, double tmin, double& tmax, Leaf&& leaf,
   for (;;) {
     const Node& node = nodes_[idx];
     if (node.count > 0) {
-      for (uint32_t i = node.first; i < node.first + node.count; ++i)
+      for (uint32_t i = node.first; i < node.first + node.count; ++i) {
         if (leaf(i, tmax)) found = true;
+        if (tmax < tmin) return found;  // the leaf closed the interval: nothing more to find
+      }
     } else {
       uint32_t l = idx + 1, r = node.first;
       double tl = ri.enter(nodes_[l].box, tmin, tmax);
@@ -115,26 +117,15 @@ bool Bvh::nearest(const RayInfo& ri, double tmin, double& tmax, Leaf&& leaf,
 template <class Visit>
 bool Bvh::any(const RayInfo& ri, double tmin, double tmax, Visit&& visit,
               long long* box_tests) const {
-  if (nodes_.empty()) return false;
-  uint32_t stack[kStack];
-  int sp = 0;
-  uint32_t idx = 0;
-  for (;;) {
-    const Node& node = nodes_[idx];
-    if (box_tests) ++*box_tests;
-    if (ri.enter(node.box, tmin, tmax) != BBox::kInf) {
-      if (node.count > 0) {
-        for (uint32_t i = node.first; i < node.first + node.count; ++i)
-          if (visit(i)) return true;
-      } else {
-        stack[sp++] = node.first;
-        idx = idx + 1;
-        continue;
-      }
-    }
-    if (sp == 0) return false;
-    idx = stack[--sp];
-  }
+  // The nearest-first walk finds an occluder soonest; the first one closes the interval.
+  return nearest(
+      ri, tmin, tmax,
+      [&](uint32_t slot, double& hi) {
+        if (!visit(slot)) return false;
+        hi = -BBox::kInf;
+        return true;
+      },
+      box_tests);
 }
 
 }  // namespace strale::accel

@@ -45,6 +45,8 @@ Light::Light(const scene::Light& l)
     circular_ = l.circular;
     orient_ = l.orient;
     area_illumination_ = l.area_illumination;
+    for (int j = 0; j < n2_; ++j)
+      for (int i = 0; i < n1_; ++i) grid_.push_back(grid_position(i, j, 0));
   }
 }
 
@@ -96,36 +98,40 @@ LightSample Light::center(const Vec3& p) const {
   return toward(p, location_);
 }
 
-LightSample Light::sample(const Vec3& p, int i, int j, uint64_t jitter_key) const {
-  if (!is_area()) return center(p);
-  Vec3 a1 = axis1_, a2 = axis2_;
-  if (orient_) {
-    // The light turns to face p: its axes become perpendicular to the line to p, keeping
-    // their lengths.
-    Vec3 w = location_ - p;
-    if (length_squared(w) > 0) {
-      w = normalize(w);
-      Vec3 h = std::fabs(w.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
-      Vec3 u = normalize(cross(h, w));
-      Vec3 v = cross(w, u);
-      a1 = u * length(axis1_);
-      a2 = v * length(axis2_);
-    }
-  }
-  // Grid positions in [-1/2, 1/2]: the first and last samples on the light's edges.
+Light::Axes Light::axes(const Vec3& p) const {
+  if (!orient_) return {axis1_, axis2_};
+  // The light turns to face p: its axes become perpendicular to the line to p, keeping their
+  // lengths.
+  Vec3 w = location_ - p;
+  if (!(length_squared(w) > 0)) return {axis1_, axis2_};
+  w = normalize(w);
+  Vec3 h = std::fabs(w.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+  Vec3 u = normalize(cross(h, w));
+  Vec3 v = cross(w, u);
+  return {u * length(axis1_), v * length(axis2_)};
+}
+
+math::Vec2 Light::grid_position(int i, int j, uint64_t key) const {
+  // The first and last samples on the light's edges.
   double s = n1_ > 1 ? double(i) / (n1_ - 1) - 0.5 : 0;
   double t = n2_ > 1 ? double(j) / (n2_ - 1) - 0.5 : 0;
   if (jitter_) {
-    uint64_t key = mix64(jitter_key ^ (uint64_t(i) << 32 | uint32_t(j)));
-    if (n1_ > 1) s += (unit_random(key) - 0.5) / (n1_ - 1);
-    if (n2_ > 1) t += (unit_random(key ^ 0x5bd1e995u) - 0.5) / (n2_ - 1);
+    uint64_t k = mix64(key ^ (uint64_t(i) << 32 | uint32_t(j)));
+    if (n1_ > 1) s += (unit_random(k) - 0.5) / (n1_ - 1);
+    if (n2_ > 1) t += (unit_random(k ^ 0x5bd1e995u) - 0.5) / (n2_ - 1);
   }
   if (circular_) {
     // The square grid stretched onto the disc it encloses, ring by ring.
-    double m = std::max(std::fabs(s), std::fabs(t)), r = std::hypot(s, t);
+    double m = std::max(std::fabs(s), std::fabs(t)), r = std::sqrt(s * s + t * t);
     if (r > 0) s *= m / r, t *= m / r;
   }
-  return toward(p, location_ + a1 * s + a2 * t);
+  return {s, t};
+}
+
+LightSample Light::sample(const Vec3& p, const Axes& ax, int i, int j, uint64_t key) const {
+  if (!is_area()) return center(p);
+  math::Vec2 g = jitter_ ? grid_position(i, j, key) : grid_[size_t(j) * n1_ + i];
+  return toward(p, location_ + ax.a1 * g.x + ax.a2 * g.y);
 }
 
 }  // namespace strale::render

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "math/vec.h"
 #include "scene/description.h"
@@ -43,12 +44,19 @@ class Light {
 
   // The light seen from p as one point at its centre, with the whole light's colour.
   LightSample center(const Vec3& p) const;
+  // An area light's axes as seen from p (orient turns them to face p): work out once per point.
+  struct Axes {
+    Vec3 a1, a2;
+  };
+  Axes axes(const Vec3& p) const;
   // Sample (i, j) of the grid seen from p, with the whole light's colour (the caller weighs
   // it). `jitter_key` varies the jittered position per shaded point, deterministically.
-  LightSample sample(const Vec3& p, int i, int j, uint64_t jitter_key) const;
+  LightSample sample(const Vec3& p, const Axes& axes, int i, int j, uint64_t jitter_key) const;
 
  private:
   LightSample toward(const Vec3& p, const Vec3& q) const;
+  // Grid position of sample (i, j) in [-1/2, 1/2]^2, jittered by `key` when jitter is on.
+  math::Vec2 grid_position(int i, int j, uint64_t key) const;
   double cone(const Vec3& p, const Vec3& to_light) const;
 
   scene::LightKind kind_;
@@ -65,6 +73,7 @@ class Light {
   Vec3 axis1_, axis2_;
   int adaptive_ = -1;
   bool jitter_ = false, circular_ = false, orient_ = false, area_illumination_ = false;
+  std::vector<math::Vec2> grid_;  // unjittered grid positions, row by row (circular applied)
 };
 
 }  // namespace strale::render

@@ -29,6 +29,7 @@ bool agree(const Rgb& a, const Rgb& b) {
 Rgb Tracer::visibility(const Light& l, size_t li, const Vec3& p, uint64_t key, ThreadStats& st) {
   if (!l.is_area()) return shadow(p, l.center(p), li, st);
   const int n1 = l.size1(), n2 = l.size2();
+  const Light::Axes axes = l.axes(p);
   // Each sample's transmittance, worked out once when first needed.
   thread_local std::vector<Rgb> cache;
   thread_local std::vector<char> known;
@@ -38,7 +39,7 @@ Rgb Tracer::visibility(const Light& l, size_t li, const Vec3& p, uint64_t key, T
     size_t k = size_t(j) * n1 + i;
     if (!known[k]) {
       known[k] = 1;
-      cache[k] = shadow(p, l.sample(p, i, j, key), li, st);
+      cache[k] = shadow(p, l.sample(p, axes, i, j, key), li, st);
     }
     return cache[k];
   };

@@ -70,24 +70,6 @@ bool SceneGeometry::intersect(const Ray& ray, double tmin, double tmax, Hit& hit
   return false;
 }
 
-bool SceneGeometry::occluded(const Ray& ray, double tmin, double tmax,
-                             const BlockFilter& block,
-                             shapes::TestCounters* counters) const {
-  Hit h;
-  auto test = [&](const Shape* s) {
-    if (counters) ++counters->tests[int(s->kind())];
-    if (!s->intersect(ray, tmin, tmax, h)) return false;
-    if (counters) ++counters->hits[int(s->kind())];
-    return visible(h, RayMask::Shadow) && block(h, *s);
-  };
-  for (const Shape* s : unbounded_)
-    if (test(s)) return true;
-  accel::RayInfo ri(ray);
-  return bvh_.any(
-      ri, tmin, tmax, [&](uint32_t slot) { return test(finite_[slot]); },
-      counters ? &counters->bbox_tests : nullptr);
-}
-
 shading::Rgb SceneGeometry::transmittance(const Ray& ray, double tmin, double tmax,
                                           shapes::TestCounters* counters) const {
   shading::Rgb f{1, 1, 1};

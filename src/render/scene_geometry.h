@@ -37,8 +37,8 @@ class SceneGeometry {
   // Whether some hit in (tmin, tmax) passes `block(hit, root)` (root: the top-level shape hit):
   // shadow rays, with the filter deciding about transparent surfaces. no_shadow primitives are
   // skipped before the filter.
-  using BlockFilter = std::function<bool(const shapes::Hit&, const shapes::Shape& root)>;
-  bool occluded(const math::Ray& ray, double tmin, double tmax, const BlockFilter& block,
+  template <class Block>
+  bool occluded(const math::Ray& ray, double tmin, double tmax, Block&& block,
                 shapes::TestCounters* counters = nullptr) const;
   // The fraction of light passing from ray.at(tmin) to ray.at(tmax): zero at an opaque
   // surface, else the product of every transparent surface's filter and transmit.
@@ -58,5 +58,23 @@ class SceneGeometry {
   std::vector<const shapes::Shape*> unbounded_;
   accel::Bvh bvh_;
 };
+
+template <class Block>
+bool SceneGeometry::occluded(const math::Ray& ray, double tmin, double tmax, Block&& block,
+                             shapes::TestCounters* counters) const {
+  shapes::Hit h;
+  auto test = [&](const shapes::Shape* s) {
+    if (counters) ++counters->tests[int(s->kind())];
+    if (!s->intersect(ray, tmin, tmax, h)) return false;
+    if (counters) ++counters->hits[int(s->kind())];
+    return visible(h, RayMask::Shadow) && block(h, *s);
+  };
+  for (const shapes::Shape* s : unbounded_)
+    if (test(s)) return true;
+  accel::RayInfo ri(ray);
+  return bvh_.any(
+      ri, tmin, tmax, [&](uint32_t slot) { return test(finite_[slot]); },
+      counters ? &counters->bbox_tests : nullptr);
+}
 
 }  // namespace strale::render

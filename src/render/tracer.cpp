@@ -116,9 +116,10 @@ Rgb Tracer::direct_light(const Ray& ray, const SurfacePoint& sp, const Rgb& pig,
     };
     if (l.is_area() && l.area_illumination()) {
       // Each sample lights the point as a light of its own (POV-Ray's area_illumination).
+      const Light::Axes axes = l.axes(sp.p);
       for (int b = 0; b < l.size2(); ++b)
         for (int a = 0; a < l.size1(); ++a) {
-          LightSample s = l.sample(sp.p, a, b, key);
+          LightSample s = l.sample(sp.p, axes, a, b, key);
           if (s.color.is_zero() || dot(sp.normal, s.to_light) <= 0) continue;
           Rgb through = l.shadowless() ? Rgb{1, 1, 1} : shadow(sp.p, s, i, st);
           if (through.is_zero()) continue;
