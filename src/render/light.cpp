@@ -73,7 +73,7 @@ double Light::cone(const Vec3& p, const Vec3& to_light) const {
   return 1;
 }
 
-LightSample Light::toward(const Vec3& p, const Vec3& q) const {
+LightSample Light::toward(const Vec3& p, const Vec3& q, bool with_color) const {
   LightSample s;
   s.position = q;
   if (kind_ == scene::LightKind::Parallel) {
@@ -87,6 +87,7 @@ LightSample Light::toward(const Vec3& p, const Vec3& q) const {
   Vec3 d = q - p;
   s.dist = length(d);
   s.to_light = s.dist > 0 ? d / s.dist : Vec3{0, 1, 0};
+  if (!with_color) return s;
   double att = cone(p, s.to_light);
   if (att > 0 && fade_power_ > 0 && fade_distance_ > 0)
     att *= 2 / (1 + std::pow(s.dist / fade_distance_, fade_power_));
@@ -128,10 +129,18 @@ math::Vec2 Light::grid_position(int i, int j, uint64_t key) const {
   return {s, t};
 }
 
-LightSample Light::sample(const Vec3& p, const Axes& ax, int i, int j, uint64_t key) const {
-  if (!is_area()) return center(p);
+Vec3 Light::point(const Axes& ax, int i, int j, uint64_t key) const {
+  if (!is_area()) return location_;
   math::Vec2 g = jitter_ ? grid_position(i, j, key) : grid_[size_t(j) * n1_ + i];
-  return toward(p, location_ + ax.a1 * g.x + ax.a2 * g.y);
+  return location_ + ax.a1 * g.x + ax.a2 * g.y;
+}
+
+LightSample Light::sample(const Vec3& p, const Axes& ax, int i, int j, uint64_t key) const {
+  return toward(p, point(ax, i, j, key));
+}
+
+LightSample Light::shadow_ray(const Vec3& p, const Axes& ax, int i, int j, uint64_t key) const {
+  return toward(p, point(ax, i, j, key), false);
 }
 
 }  // namespace strale::render

@@ -52,9 +52,12 @@ class Light {
   // Sample (i, j) of the grid seen from p, with the whole light's colour (the caller weighs
   // it). `jitter_key` varies the jittered position per shaded point, deterministically.
   LightSample sample(const Vec3& p, const Axes& axes, int i, int j, uint64_t jitter_key) const;
+  // The same sample's point, direction and distance only (no colour): what a shadow ray needs.
+  LightSample shadow_ray(const Vec3& p, const Axes& axes, int i, int j, uint64_t jitter_key) const;
 
  private:
-  LightSample toward(const Vec3& p, const Vec3& q) const;
+  LightSample toward(const Vec3& p, const Vec3& q, bool with_color = true) const;
+  Vec3 point(const Axes& axes, int i, int j, uint64_t key) const;
   // Grid position of sample (i, j) in [-1/2, 1/2]^2, jittered by `key` when jitter is on.
   math::Vec2 grid_position(int i, int j, uint64_t key) const;
   double cone(const Vec3& p, const Vec3& to_light) const;

@@ -39,7 +39,7 @@ Rgb Tracer::visibility(const Light& l, size_t li, const Vec3& p, uint64_t key, T
     size_t k = size_t(j) * n1 + i;
     if (!known[k]) {
       known[k] = 1;
-      cache[k] = shadow(p, l.sample(p, axes, i, j, key), li, st);
+      cache[k] = shadow(p, l.shadow_ray(p, axes, i, j, key), li, st);
     }
     return cache[k];
   };
