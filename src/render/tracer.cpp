@@ -76,27 +76,25 @@ Rgb Tracer::shadow(const Vec3& p, const LightSample& s, size_t li, ThreadStats& 
   return f;
 }
 
-Rgb Tracer::local_terms(const SurfacePoint& sp, const Vec3& to_eye, const Vec3& to_light,
-                        const Rgb& lc, const Rgb& pig) const {
+void Tracer::local_terms(const SurfacePoint& sp, const Vec3& to_eye, const Vec3& to_light,
+                         const Rgb& lc, const Rgb& pig, Lit& out) const {
   const scene::Finish& fin = sp.material.finish;
   const Vec3& n = sp.normal;
   double cos_nl = dot(n, to_light);
-  if (cos_nl <= 0) return {};
-  Rgb out;
+  if (cos_nl <= 0) return;
   double d = shading::diffuse_factor(fin, cos_nl);
-  if (d > 0) out += lc * pig * d;
+  if (d > 0) out.diffuse += lc * pig * d;
   if (sp.material.highlights) {
     Vec3 refl_dir = -to_eye + n * (2 * dot(to_eye, n));
     double h = shading::phong_factor(fin, refl_dir, to_light) +
                shading::specular_factor(fin, n, to_eye, to_light);
-    if (h > 0) out += shading::highlight_color(fin.metallic, cos_nl, lc, pig) * h;
+    if (h > 0) out.highlight += shading::highlight_color(fin.metallic, cos_nl, lc, pig) * h;
   }
-  return out;
 }
 
-Rgb Tracer::direct_light(const Ray& ray, const SurfacePoint& sp, const Rgb& pig,
-                         const InteriorStack& media, ThreadStats& st) {
-  Rgb col;
+Tracer::Lit Tracer::direct_light(const Ray& ray, const SurfacePoint& sp, const Rgb& pig,
+                                 const InteriorStack& media, ThreadStats& st) {
+  Lit col;
   const Vec3 to_eye = -ray.direction;
   const int group = sp.primitive.light_group;
   const bool fog = media.solids() == 0 && scene_.atmosphere.has_fog();
@@ -123,7 +121,7 @@ Rgb Tracer::direct_light(const Ray& ray, const SurfacePoint& sp, const Rgb& pig,
           if (s.color.is_zero() || dot(sp.normal, s.to_light) <= 0) continue;
           Rgb through = l.shadowless() ? Rgb{1, 1, 1} : shadow(sp.p, s, i, st);
           if (through.is_zero()) continue;
-          col += local_terms(sp, to_eye, s.to_light, arriving(s, through) * l.sample_weight(), pig);
+          local_terms(sp, to_eye, s.to_light, arriving(s, through) * l.sample_weight(), pig, col);
         }
       continue;
     }
@@ -132,7 +130,7 @@ Rgb Tracer::direct_light(const Ray& ray, const SurfacePoint& sp, const Rgb& pig,
     if (c.color.is_zero() || dot(sp.normal, c.to_light) <= 0) continue;
     Rgb through = l.shadowless() ? Rgb{1, 1, 1} : visibility(l, i, sp.p, key, st);
     if (through.is_zero()) continue;
-    col += local_terms(sp, to_eye, c.to_light, arriving(c, through), pig);
+    local_terms(sp, to_eye, c.to_light, arriving(c, through), pig, col);
   }
   return col;
 }
@@ -189,8 +187,10 @@ Rgb Tracer::shade(const Ray& ray, const SurfacePoint& sp, int level, double weig
   const double opacity = 1 - transmit_all;
 
   Rgb col = Rgb(fin.ambient) * pig * Rgb(scene_.settings.ambient_light) + Rgb(fin.emission);
-  if (opacity != 0) col += direct_light(ray, sp, pig, media, st);
+  Lit lit = direct_light(ray, sp, pig, media, st);
+  col += lit.diffuse;
   col *= opacity;
+  col += lit.highlight;
 
   const double cos_i = dot(-ray.direction, n);
   const Vec3 refl_dir = ray.direction + n * (2 * cos_i);

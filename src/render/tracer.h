@@ -42,12 +42,17 @@ class Tracer {
  private:
   shading::Rgb shade(const math::Ray& ray, const SurfacePoint& sp, int level, double weight,
                      ThreadStats& st, double& alpha, const InteriorStack& media);
-  // The diffuse and highlight light arriving from every light that reaches sp.
-  shading::Rgb direct_light(const math::Ray& ray, const SurfacePoint& sp, const shading::Rgb& pig,
-                            const InteriorStack& media, ThreadStats& st);
-  // One light's diffuse and highlight term for light colour lc arriving along to_light.
-  shading::Rgb local_terms(const SurfacePoint& sp, const math::Vec3& to_eye, const math::Vec3& to_light,
-                           const shading::Rgb& lc, const shading::Rgb& pig) const;
+  // What the lights give a surface point: POV-Ray dims the diffuse part by the surface's
+  // transparency but never its highlights (a clear glass sphere still shines).
+  struct Lit {
+    shading::Rgb diffuse, highlight;
+  };
+  // The light arriving from every light that reaches sp.
+  Lit direct_light(const math::Ray& ray, const SurfacePoint& sp, const shading::Rgb& pig,
+                   const InteriorStack& media, ThreadStats& st);
+  // One light's terms for light colour lc arriving along to_light, added to `out`.
+  void local_terms(const SurfacePoint& sp, const math::Vec3& to_eye, const math::Vec3& to_light,
+                   const shading::Rgb& lc, const shading::Rgb& pig, Lit& out) const;
   // Transmittance from p to one light sample (0: in shadow), with the light's shadow cache.
   shading::Rgb shadow(const math::Vec3& p, const LightSample& s, size_t light_index,
                       ThreadStats& st);

@@ -185,3 +185,16 @@ TEST(InteriorFade, AsPovRayMeasured) {
     EXPECT_NEAR(f.b, c.b, 0.004) << c.power << " " << c.d;
   }
 }
+
+TEST(Transparency, HighlightsAreNotDimmedByTransparency) {
+  // POV-Ray (measured: a clear sphere with phong 1 shows a full highlight): the diffuse part is
+  // scaled by 1 - filter - transmit, the highlight is not.
+  auto rs = build(R"(
+global_settings { assumed_gamma 1 }
+light_source { <0, 0, -10> color 1 }
+sphere { 0, 1 pigment { rgbt <1, 1, 1, 1> } finish { ambient 0 diffuse 0.5 phong 1 } }
+)");
+  // Straight at the light's mirror point: phong 1 there, diffuse scaled to nothing; the back
+  // surface, lit through the clear front, shines as much from inside.
+  EXPECT_NEAR(trace(*rs, Ray{{0, 0, -5}, {0, 0, 1}}).r, 2, 1e-9);
+}
