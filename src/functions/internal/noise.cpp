@@ -33,42 +33,21 @@ constexpr double kSpread2 = 0.456;
 constexpr double kSpread3 = 0.553;
 
 // Dot product of the offset with one of the 12 cube-edge directions (hash mod 12; 4 repeated to
-// make 16 so that a 4-bit hash picks them evenly, as Perlin suggests).
+// make 16 so that a 4-bit hash picks them evenly, as Perlin suggests). A table, not a switch:
+// the hash is random, so a branch per corner would be mispredicted half the time.
+constexpr signed char kGrad[16][3] = {{1, 1, 0},  {-1, 1, 0}, {1, -1, 0}, {-1, -1, 0},
+                                      {1, 0, 1},  {-1, 0, 1}, {1, 0, -1}, {-1, 0, -1},
+                                      {0, 1, 1},  {0, -1, 1}, {0, 1, -1}, {0, -1, -1},
+                                      {1, 1, 0},  {0, -1, 1}, {-1, 1, 0}, {0, -1, -1}};
 double grad(int hash, double x, double y, double z) {
-  switch (hash & 15) {
-    case 0:
-      return x + y;
-    case 1:
-      return -x + y;
-    case 2:
-      return x - y;
-    case 3:
-      return -x - y;
-    case 4:
-      return x + z;
-    case 5:
-      return -x + z;
-    case 6:
-      return x - z;
-    case 7:
-      return -x - z;
-    case 8:
-      return y + z;
-    case 9:
-      return -y + z;
-    case 10:
-      return y - z;
-    case 11:
-      return -y - z;
-    case 12:
-      return x + y;
-    case 13:
-      return -y + z;
-    case 14:
-      return -x + y;
-    default:
-      return -y - z;
-  }
+  const signed char* g = kGrad[hash & 15];
+  return g[0] * x + g[1] * y + g[2] * z;  // exactly the sum of two signed terms
+}
+
+// A floored coordinate modulo 256, also for negative and huge ones.
+int cell(double f) {
+  if (std::fabs(f) < 2147483647.0) return static_cast<int>(f) & 255;
+  return static_cast<int>(std::fmod(f, 256.0) + 256) & 255;
 }
 
 double fade(double t) {
@@ -82,10 +61,7 @@ double lerp(double t, double a, double b) {
 
 double gradient_noise(double x, double y, double z) {
   const double fx = std::floor(x), fy = std::floor(y), fz = std::floor(z);
-  // Cell coordinates modulo 256 (also for negative and huge inputs).
-  const int ix = static_cast<int>(std::fmod(fx, 256.0) + 256) & 255;
-  const int iy = static_cast<int>(std::fmod(fy, 256.0) + 256) & 255;
-  const int iz = static_cast<int>(std::fmod(fz, 256.0) + 256) & 255;
+  const int ix = cell(fx), iy = cell(fy), iz = cell(fz);
   x -= fx, y -= fy, z -= fz;
   const double u = fade(x), v = fade(y), w = fade(z);
   const int a = kPerm[ix] + iy, aa = kPerm[a] + iz, ab = kPerm[a + 1] + iz;
