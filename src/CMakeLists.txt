@@ -17,6 +17,7 @@ set(STRALE_PARTS
   app/strale
   app/strale-curve
   app/strale-mesh
+  app/strale-compare
 )
 foreach(part IN LISTS STRALE_PARTS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)

@@ -1,0 +1,543 @@
+#!/usr/bin/env python3
+"""The scoreboard: renders POV-Ray's example scenes with POV-Ray 3.7 and with Strale at the same
+options and compares the pictures (SSIM and PSNR of src/image/compare.h, via strale-compare).
+
+  scripts/corpus-compare.py                     every scene at 160x120 +A0.3 -J, 2 threads;
+                                                writes build/corpus-cache/corpus.tsv and the
+                                                table in docs/corpus.md
+  scripts/corpus-compare.py --contains area_light   only scenes whose text matches a regex
+  scripts/corpus-compare.py --filter '^advanced/'   only scenes whose path matches a regex
+  scripts/corpus-compare.py --list scenes.txt       only the scenes listed (paths in the corpus)
+  scripts/corpus-compare.py --timing [--runs 3]     the speed table: every scene that takes
+                                                POV-Ray at least 1 s at 320x240 +A0.3, best of
+                                                k runs of each, ratio strale / povray
+
+POV-Ray's renders are cached in the cache folder (default build/corpus-cache/), keyed by the
+scene's path and text, the options and `povray --version`, so a second run renders only Strale.
+Side-by-side pictures (povray | strale | difference x4) of the worst scenes are written to
+<cache>/worst/. Each render runs in a fresh temporary folder (scenes that #fopen a file for
+writing write there) with a time limit; a scene that an INI in its folder animates is rendered
+at that INI's first clock value (+K), by both renderers, without the INI's other settings.
+
+The markdown table replaces the part of the --out page between the lines
+<!-- corpus-compare:begin --> and <!-- corpus-compare:end --> (corpus-timing for --timing);
+a page without them gets them appended.
+"""
+import argparse
+import hashlib
+import json
+import math
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+EXAMPLES = "/usr/share/doc/povray/examples"
+POV_INCLUDE = "/usr/share/povray-3.7/include"
+WARN_RE = re.compile(r"warning|unsupported", re.I)
+GOOD_SSIM = 0.95
+
+
+# ---------------------------------------------------------------------------------------------
+# Scenes
+
+
+def find_scenes(corpus):
+    for dirpath, dirs, files in os.walk(corpus):
+        dirs.sort()
+        for f in sorted(files):
+            if f.endswith(".pov"):
+                yield os.path.relpath(os.path.join(dirpath, f), corpus)
+
+
+def read_text(path):
+    with open(path, "rb") as f:
+        return f.read().decode("latin-1")
+
+
+def ini_clock(scene_path):
+    """The first clock value of an INI in the scene's folder that renders this scene (its
+    Input_File_Name names the scene, or it has the scene's stem): (clock, ini name) or None."""
+    folder, base = os.path.split(scene_path)
+    stem = os.path.splitext(base)[0]
+    found = []
+    for f in sorted(os.listdir(folder)):
+        if not f.lower().endswith(".ini"):
+            continue
+        try:
+            text = read_text(os.path.join(folder, f))
+        except OSError:
+            continue
+        keys = {}
+        for line in text.splitlines():
+            line = line.split(";", 1)[0].strip()
+            if "=" in line:
+                k, v = line.split("=", 1)
+                keys.setdefault(k.strip().lower(), v.strip().strip('"'))
+        named = keys.get("input_file_name")
+        if named is not None:
+            if os.path.basename(named).lower() != base.lower():
+                continue
+        elif os.path.splitext(f)[0].lower() != stem.lower():
+            continue
+        value = keys.get("initial_clock", keys.get("clock"))
+        animated = "initial_frame" in keys or "final_frame" in keys or "initial_clock" in keys
+        if value is None and not animated:
+            continue
+        try:
+            found.append((float(value) if value is not None else 0.0, f))
+        except ValueError:
+            continue
+    return found[0] if found else None
+
+
+# ---------------------------------------------------------------------------------------------
+# Running the renderers
+
+
+def run_timed(cmd, cwd, timeout):
+    """Runs cmd in its own process group; returns (exit status or None on timeout, seconds,
+    stderr text). A timeout kills the whole group."""
+    start = time.monotonic()
+    proc = subprocess.Popen(cmd, cwd=cwd, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.PIPE, start_new_session=True)
+    try:
+        _, err = proc.communicate(timeout=timeout)
+        status = proc.returncode
+    except subprocess.TimeoutExpired:
+        try:
+            os.killpg(proc.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        _, err = proc.communicate()
+        status = None
+    return status, time.monotonic() - start, err.decode("latin-1", "replace")
+
+
+def common_switches(args, clock):
+    sw = ["+W%d" % args.width, "+H%d" % args.height] + args.switches.split()
+    sw += ["+WT%d" % args.threads, "+K%g" % clock]
+    return sw
+
+
+def render_povray(args, scene_path, clock, out_png):
+    folder = os.path.dirname(scene_path)
+    with tempfile.TemporaryDirectory(prefix="corpus-pov-") as work:
+        cmd = ["povray", "+I" + scene_path, "+O" + os.path.join(work, "out.png"), "+FN8", "-D",
+               "-P", "+L" + folder, "+L" + POV_INCLUDE] + common_switches(args, clock)
+        status, secs, err = run_timed(cmd, work, args.timeout)
+        produced = os.path.join(work, "out.png")
+        if status is None:
+            return "timeout", secs, err
+        if status != 0 or not os.path.exists(produced):
+            return "povray-failed", secs, err
+        shutil.copyfile(produced, out_png)
+        return "ok", secs, err
+
+
+def render_strale(args, scene_path, clock, out_png):
+    folder = os.path.dirname(scene_path)
+    with tempfile.TemporaryDirectory(prefix="corpus-strale-") as work:
+        cmd = [args.strale, "+I" + scene_path, "+O" + os.path.join(work, "out.png"), "+FN8",
+               "+L" + folder] + common_switches(args, clock)
+        status, secs, err = run_timed(cmd, work, args.timeout)
+        produced = os.path.join(work, "out.png")
+        if status is None:
+            return "timeout", secs, err
+        if status != 0 or not os.path.exists(produced):
+            return "strale-failed", secs, err
+        shutil.copyfile(produced, out_png)
+        return "ok", secs, err
+
+
+def compare_images(args, a, b, side_by_side=None):
+    cmd = [args.compare, a, b]
+    if side_by_side:
+        cmd += ["--side-by-side", side_by_side, "--scale", str(args.scale)]
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    m = re.match(r"ssim (\S+) psnr (\S+)", p.stdout)
+    if p.returncode != 0 or not m:
+        return None, None, (p.stderr.strip() or "strale-compare failed")
+    return float(m.group(1)), float(m.group(2)), ""
+
+
+def povray_version():
+    try:
+        p = subprocess.run(["povray", "--version"], capture_output=True, text=True, timeout=30)
+        for line in (p.stdout + p.stderr).splitlines():
+            if line.startswith("POV-Ray"):
+                return line.strip()
+    except (OSError, subprocess.TimeoutExpired):
+        pass
+    return "povray-unknown"
+
+
+def safe_name(rel):
+    return re.sub(r"[^A-Za-z0-9_.-]+", "_", rel[:-4] if rel.endswith(".pov") else rel)
+
+
+def reference(args, rel, scene_path, clock, version):
+    """POV-Ray's render of one scene, from the cache when it has it: (status, seconds, png)."""
+    text = read_text(scene_path)
+    options = " ".join(common_switches(args, clock)) + " timeout=%g" % args.timeout
+    key = hashlib.sha1("\n".join([rel, hashlib.sha1(text.encode("latin-1")).hexdigest(), options,
+                                  version]).encode()).hexdigest()[:16]
+    ref_dir = os.path.join(args.cache, "povray")
+    os.makedirs(ref_dir, exist_ok=True)
+    base = os.path.join(ref_dir, "%s-%s" % (safe_name(rel), key))
+    png, meta = base + ".png", base + ".json"
+    if not args.refresh_reference and os.path.exists(meta):
+        with open(meta) as f:
+            m = json.load(f)
+        if m["status"] != "ok" or os.path.exists(png):
+            return m["status"], m["seconds"], png
+    status, secs, err = render_povray(args, scene_path, clock, png)
+    with open(meta, "w") as f:
+        json.dump({"scene": rel, "options": options, "povray": version, "status": status,
+                   "seconds": round(secs, 3), "stderr_tail": err.splitlines()[-15:]}, f, indent=1)
+    return status, secs, png
+
+
+def warnings_of(err):
+    lines = [l.strip() for l in err.splitlines() if WARN_RE.search(l)]
+    return len(lines), lines
+
+
+def short_warning(lines):
+    """The first warning without its file:line prefix, shortened for a table cell."""
+    if not lines:
+        return ""
+    w = re.sub(r"^\S+:\d+:\d+:\s*", "", lines[0])
+    w = re.sub(r"^warning:\s*", "", w, flags=re.I)
+    w = w.replace("|", "/")
+    return w if len(w) <= 70 else w[:67] + "..."
+
+
+# ---------------------------------------------------------------------------------------------
+# Selection
+
+
+def select(args):
+    rels = list(find_scenes(args.corpus))
+    if args.list:
+        with open(args.list) as f:
+            wanted = [l.split()[0] for l in f if l.strip() and not l.startswith("#")]
+        wanted_set = set(wanted)
+        rels = [r for r in rels if r in wanted_set]
+    if args.filter:
+        rx = re.compile(args.filter)
+        rels = [r for r in rels if rx.search(r)]
+    if args.contains:
+        rx = re.compile(args.contains)
+        rels = [r for r in rels if rx.search(read_text(os.path.join(args.corpus, r)))]
+    if args.limit:
+        rels = rels[: args.limit]
+    return rels
+
+
+# ---------------------------------------------------------------------------------------------
+# Pages
+
+
+def replace_section(path, name, body):
+    begin, end = "<!-- %s:begin -->" % name, "<!-- %s:end -->" % name
+    old = read_text(path) if os.path.exists(path) else "# POV-Ray's example scenes\n"
+    block = begin + "\n" + body.rstrip("\n") + "\n" + end
+    if begin in old and end in old:
+        new = old[: old.index(begin)] + block + old[old.index(end) + len(end):]
+    else:
+        new = old.rstrip("\n") + "\n\n" + block + "\n"
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    with open(path, "w") as f:
+        f.write(new)
+
+
+def fmt(v, digits):
+    if v is None:
+        return "-"
+    if isinstance(v, float) and math.isinf(v):
+        return "inf"
+    return "%.*f" % (digits, v)
+
+
+def order_key(r):
+    rank = {"strale-failed": 0, "timeout": 1, "ok": 2, "povray-failed": 3}
+    return (rank.get(r["status"], 2), r["ssim"] if r["ssim"] is not None else -1, r["scene"])
+
+
+def write_tsv(path, rows):
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    with open(path, "w") as f:
+        f.write("scene\tstatus\tssim\tpsnr\tpovray_s\tstrale_s\tratio\twarnings\tnotes\n")
+        for r in rows:
+            f.write("\t".join([r["scene"], r["status"], fmt(r["ssim"], 4), fmt(r["psnr"], 2),
+                               fmt(r["povray_s"], 3), fmt(r["strale_s"], 3), fmt(r["ratio"], 3),
+                               str(r["warnings"]) if r["warnings"] is not None else "-",
+                               r["notes"]]) + "\n")
+
+
+def summary_lines(rows, args):
+    ok = [r for r in rows if r["status"] == "ok"]
+    good = [r for r in ok if r["ssim"] >= GOOD_SSIM]
+    silent = [r for r in ok if r["ssim"] < GOOD_SSIM and r["warnings"] == 0]
+    counts = {}
+    for r in rows:
+        counts[r["status"]] = counts.get(r["status"], 0) + 1
+    pov_t = sum(r["povray_s"] for r in ok)
+    str_t = sum(r["strale_s"] for r in ok)
+    out = []
+    out.append("%d scenes at %dx%d `%s`, %d threads, %g s limit: %s." % (
+        len(rows), args.width, args.height, args.switches, args.threads, args.timeout,
+        ", ".join("%d %s" % (counts[k], k) for k in sorted(counts))))
+    out.append("")
+    out.append("**%d of %d render like POV-Ray's (SSIM >= %.2f)**; %d differ silently (no warning, "
+               "SSIM < %.2f); over the %d compared scenes POV-Ray took %.1f s and Strale %.1f s "
+               "(ratio strale/povray %.2f)." % (
+                   len(good), len(rows), GOOD_SSIM, len(silent), GOOD_SSIM, len(ok), pov_t, str_t,
+                   str_t / pov_t if pov_t else float("nan")))
+    return out, silent
+
+
+def markdown(rows, args, version, strale_rev):
+    lines = ["Made by `scripts/corpus-compare.py` on %s with %s and Strale %s." % (
+        time.strftime("%Y-%m-%d", time.gmtime()), version, strale_rev), ""]
+    summ, silent = summary_lines(rows, args)
+    lines += summ
+    lines.append("")
+    if silent:
+        lines.append("Differs silently (bugs to explain): " +
+                     ", ".join("`%s` (%.3f)" % (r["scene"], r["ssim"])
+                               for r in sorted(silent, key=order_key)) + ".")
+        lines.append("")
+    lines.append("| scene | status | SSIM | PSNR | povray s | strale s | ratio | warnings | first warning / note |")
+    lines.append("|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        note = r["first_warning"] or r["notes"]
+        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            r["scene"], r["status"], fmt(r["ssim"], 3), fmt(r["psnr"], 1), fmt(r["povray_s"], 2),
+            fmt(r["strale_s"], 2), fmt(r["ratio"], 2),
+            r["warnings"] if r["warnings"] is not None else "-", note.replace("|", "/")))
+    return "\n".join(lines) + "\n"
+
+
+def strale_revision():
+    try:
+        p = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True,
+                           text=True, timeout=10)
+        return p.stdout.strip() or "?"
+    except (OSError, subprocess.TimeoutExpired):
+        return "?"
+
+
+# ---------------------------------------------------------------------------------------------
+# Modes
+
+
+def scene_clock(scene_path, text):
+    c = ini_clock(scene_path)
+    notes = []
+    if c:
+        notes.append("clock=%g from %s" % c)
+        clock = c[0]
+    else:
+        clock = 0.0
+    if re.search(r"\b(clock|frame_number)\b", text):
+        notes.append("uses clock")
+    return clock, notes
+
+
+def compare_mode(args):
+    version = povray_version()
+    rels = select(args)
+    strale_dir = os.path.join(args.cache, "strale")
+    os.makedirs(strale_dir, exist_ok=True)
+    rows = []
+    for i, rel in enumerate(rels, 1):
+        scene_path = os.path.join(args.corpus, rel)
+        text = read_text(scene_path)
+        clock, notes = scene_clock(scene_path, text)
+        row = {"scene": rel, "status": "ok", "ssim": None, "psnr": None, "povray_s": None,
+               "strale_s": None, "ratio": None, "warnings": None, "first_warning": "",
+               "notes": "; ".join(notes), "png": None, "ref": None}
+        pstatus, psecs, ref_png = reference(args, rel, scene_path, clock, version)
+        row["povray_s"] = psecs
+        if args.reference_only:
+            row["status"] = pstatus if pstatus != "ok" else "ok"
+        else:
+            out_png = os.path.join(strale_dir, safe_name(rel) + ".png")
+            if os.path.exists(out_png):
+                os.remove(out_png)
+            sstatus, ssecs, err = render_strale(args, scene_path, clock, out_png)
+            row["strale_s"] = ssecs
+            row["warnings"], wl = warnings_of(err)
+            row["first_warning"] = short_warning(wl)
+            if sstatus != "ok":
+                row["status"] = sstatus
+                errs = [l for l in err.splitlines() if "error" in l.lower()]
+                if errs:
+                    row["first_warning"] = short_warning(errs)
+            elif pstatus != "ok":
+                row["status"] = "povray-failed" if pstatus == "povray-failed" else "timeout"
+                row["notes"] = "; ".join(notes + ["povray " + pstatus])
+            else:
+                ssim, psnr, cerr = compare_images(args, ref_png, out_png)
+                if ssim is None:
+                    row["status"] = "strale-failed"
+                    row["first_warning"] = cerr.replace("\n", " ")[:70]
+                else:
+                    row["ssim"], row["psnr"] = ssim, psnr
+                    row["ratio"] = ssecs / psecs if psecs > 0 else None
+                    row["png"], row["ref"] = out_png, ref_png
+        rows.append(row)
+        print("[%d/%d] %-45s %-13s ssim %s  povray %s s  strale %s s  warnings %s" % (
+            i, len(rels), rel, row["status"], fmt(row["ssim"], 3), fmt(row["povray_s"], 2),
+            fmt(row["strale_s"], 2), row["warnings"] if row["warnings"] is not None else "-"),
+            flush=True)
+    if args.reference_only:
+        return 0
+    rows.sort(key=order_key)
+    write_tsv(args.tsv or os.path.join(args.cache, "corpus.tsv"), rows)
+    # Side-by-side pictures of the worst compared scenes.
+    worst_dir = os.path.join(args.cache, "worst")
+    shutil.rmtree(worst_dir, ignore_errors=True)
+    os.makedirs(worst_dir)
+    compared = [r for r in rows if r["status"] == "ok"]
+    for k, r in enumerate(compared[: args.worst], 1):
+        compare_images(args, r["ref"], r["png"],
+                       os.path.join(worst_dir, "%02d-%s.png" % (k, safe_name(r["scene"]))))
+    if args.out:
+        replace_section(args.out, "corpus-compare", markdown(rows, args, version, strale_revision()))
+    for line in summary_lines(rows, args)[0]:
+        if line:
+            print(line)
+    print("table: %s; side by side of the %d worst: %s" % (
+        args.out or "-", min(args.worst, len(compared)), worst_dir))
+    return 0
+
+
+def timing_mode(args):
+    version = povray_version()
+    rels = select(args)
+    rows = []
+    work_png = os.path.join(args.cache, "timing-strale.png")
+    os.makedirs(args.cache, exist_ok=True)
+    for i, rel in enumerate(rels, 1):
+        scene_path = os.path.join(args.corpus, rel)
+        text = read_text(scene_path)
+        clock, notes = scene_clock(scene_path, text)
+        pstatus, psecs, ref_png = reference(args, rel, scene_path, clock, version)
+        if pstatus != "ok" or psecs < args.min_povray:
+            print("[%d/%d] %-45s skipped (povray %s, %.2f s)" % (i, len(rels), rel, pstatus, psecs),
+                  flush=True)
+            continue
+        pov_times, strale_times, status = [psecs], [], "ok"
+        for k in range(args.runs):
+            if k > 0:
+                tmp_png = os.path.join(args.cache, "timing-povray.png")
+                st, secs, _ = render_povray(args, scene_path, clock, tmp_png)
+                if st == "ok":
+                    pov_times.append(secs)
+            st, secs, err = render_strale(args, scene_path, clock, work_png)
+            if st != "ok":
+                status = st
+                break
+            strale_times.append(secs)
+        row = {"scene": rel, "status": status, "povray_s": min(pov_times),
+               "strale_s": min(strale_times) if strale_times else None, "ssim": None}
+        if status == "ok":
+            row["ratio"] = row["strale_s"] / row["povray_s"]
+            row["ssim"] = compare_images(args, ref_png, work_png)[0]
+        else:
+            row["ratio"] = None
+        rows.append(row)
+        print("[%d/%d] %-45s %-13s povray %.2f s  strale %s s  ratio %s" % (
+            i, len(rels), rel, status, row["povray_s"], fmt(row["strale_s"], 2),
+            fmt(row["ratio"], 2)), flush=True)
+    rows.sort(key=lambda r: (-(r["ratio"] if r["ratio"] is not None else 1e9), r["scene"]))
+    ok = [r for r in rows if r["ratio"] is not None]
+    slow = [r for r in ok if r["ratio"] > 1.0]
+    pt, st = sum(r["povray_s"] for r in ok), sum(r["strale_s"] for r in ok)
+    lines = ["Made by `scripts/corpus-compare.py --timing` on %s with %s and Strale %s: every scene "
+             "that takes POV-Ray at least %g s at %dx%d `%s`, %d threads, best of %d runs each." % (
+                 time.strftime("%Y-%m-%d", time.gmtime()), version, strale_revision(),
+                 args.min_povray, args.width, args.height, args.switches, args.threads, args.runs),
+             "",
+             "**%d scenes, %d with a ratio above 1.0**; POV-Ray %.1f s, Strale %.1f s in all "
+             "(ratio %.2f); %d did not finish in Strale." % (
+                 len(rows), len(slow), pt, st, st / pt if pt else float("nan"),
+                 len(rows) - len(ok)),
+             "",
+             "| scene | status | povray s | strale s | ratio strale/povray | SSIM |",
+             "|---|---|---|---|---|---|"]
+    for r in rows:
+        lines.append("| %s | %s | %s | %s | %s | %s |" % (
+            r["scene"], r["status"], fmt(r["povray_s"], 2), fmt(r["strale_s"], 2),
+            fmt(r["ratio"], 2), fmt(r["ssim"], 3)))
+    tsv = args.tsv or os.path.join(args.cache, "timing.tsv")
+    with open(tsv, "w") as f:
+        f.write("scene\tstatus\tpovray_s\tstrale_s\tratio\tssim\n")
+        for r in rows:
+            f.write("%s\t%s\t%s\t%s\t%s\t%s\n" % (r["scene"], r["status"], fmt(r["povray_s"], 3),
+                                                  fmt(r["strale_s"], 3), fmt(r["ratio"], 3),
+                                                  fmt(r["ssim"], 4)))
+    if args.out:
+        replace_section(args.out, "corpus-timing", "\n".join(lines) + "\n")
+    print(lines[2])
+    for r in slow:
+        print("  ratio %.2f  %s" % (r["ratio"], r["scene"]))
+    return 0
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--corpus", default=EXAMPLES, help="folder searched for .pov scenes")
+    ap.add_argument("--filter", default="", help="regex a scene's path (in the corpus) must match")
+    ap.add_argument("--contains", default="", help="regex a scene's text must match")
+    ap.add_argument("--list", help="file of scene paths (first word of each line) to run")
+    ap.add_argument("--limit", type=int, default=0, help="at most this many scenes")
+    ap.add_argument("--strale", default=os.path.join(ROOT, "build", "src", "app", "strale", "strale"))
+    ap.add_argument("--compare", default=os.path.join(ROOT, "build", "src", "app", "strale-compare",
+                                                      "strale-compare"))
+    ap.add_argument("--width", type=int)
+    ap.add_argument("--height", type=int)
+    ap.add_argument("--switches", default="+A0.3 -J", help="switches given to both renderers")
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--timeout", type=float, default=60, help="seconds per render")
+    ap.add_argument("--cache", default=os.path.join(ROOT, "build", "corpus-cache"))
+    ap.add_argument("--refresh-reference", action="store_true", help="render POV-Ray again")
+    ap.add_argument("--reference-only", action="store_true",
+                    help="only fill the cache with POV-Ray's renders")
+    ap.add_argument("--out", default=os.path.join(ROOT, "docs", "corpus.md"),
+                    help="markdown page for the table ('' for none)")
+    ap.add_argument("--tsv", help="TSV file (default <cache>/corpus.tsv or <cache>/timing.tsv)")
+    ap.add_argument("--worst", type=int, default=20, help="side-by-side pictures of this many")
+    ap.add_argument("--scale", type=int, default=2, help="enlargement of the side-by-side panels")
+    ap.add_argument("--timing", action="store_true", help="the speed table instead")
+    ap.add_argument("--runs", type=int, default=3, help="--timing: best of this many runs")
+    ap.add_argument("--min-povray", type=float, default=1.0,
+                    help="--timing: only scenes POV-Ray takes at least this many seconds on")
+    args = ap.parse_args()
+    if args.width is None:
+        args.width = 320 if args.timing else 160
+    if args.height is None:
+        args.height = 240 if args.timing else 120
+    args.corpus = os.path.abspath(args.corpus)
+    args.strale = os.path.abspath(args.strale)
+    args.compare = os.path.abspath(args.compare)
+    args.cache = os.path.abspath(args.cache)
+    if shutil.which("povray") is None:
+        sys.exit("povray is not installed (scripts/install-deps.sh)")
+    if not args.reference_only:
+        for exe in (args.strale, args.compare):
+            if not os.access(exe, os.X_OK):
+                sys.exit("%s is missing: cmake --build build --target strale strale-compare" % exe)
+    return timing_mode(args) if args.timing else compare_mode(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
