@@ -24,6 +24,7 @@ The markdown table replaces the part of the --out page between the lines
 a page without them gets them appended.
 """
 import argparse
+import concurrent.futures
 import hashlib
 import json
 import math
@@ -34,6 +35,7 @@ import signal
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -356,8 +358,10 @@ def compare_mode(args):
     rels = select(args)
     strale_dir = os.path.join(args.cache, "strale")
     os.makedirs(strale_dir, exist_ok=True)
-    rows = []
-    for i, rel in enumerate(rels, 1):
+    lock = threading.Lock()
+    done = [0]
+
+    def one(rel):
         scene_path = os.path.join(args.corpus, rel)
         text = read_text(scene_path)
         clock, notes = scene_clock(scene_path, text)
@@ -393,11 +397,19 @@ def compare_mode(args):
                     row["ssim"], row["psnr"] = ssim, psnr
                     row["ratio"] = ssecs / psecs if psecs > 0 else None
                     row["png"], row["ref"] = out_png, ref_png
-        rows.append(row)
-        print("[%d/%d] %-45s %-13s ssim %s  povray %s s  strale %s s  warnings %s" % (
-            i, len(rels), rel, row["status"], fmt(row["ssim"], 3), fmt(row["povray_s"], 2),
-            fmt(row["strale_s"], 2), row["warnings"] if row["warnings"] is not None else "-"),
-            flush=True)
+        with lock:
+            done[0] += 1
+            print("[%d/%d] %-45s %-13s ssim %s  povray %s s  strale %s s  warnings %s" % (
+                done[0], len(rels), rel, row["status"], fmt(row["ssim"], 3),
+                fmt(row["povray_s"], 2), fmt(row["strale_s"], 2),
+                row["warnings"] if row["warnings"] is not None else "-"), flush=True)
+        return row
+
+    if args.jobs > 1:
+        with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
+            rows = list(pool.map(one, rels))
+    else:
+        rows = [one(rel) for rel in rels]
     if args.reference_only:
         return 0
     rows.sort(key=order_key)
@@ -507,6 +519,8 @@ def main():
     ap.add_argument("--height", type=int)
     ap.add_argument("--switches", default="+A0.3 -J", help="switches given to both renderers")
     ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--jobs", type=int, default=1,
+                    help="scenes rendered at once (more than 1 skews the times)")
     ap.add_argument("--timeout", type=float, default=60, help="seconds per render")
     ap.add_argument("--cache", default=os.path.join(ROOT, "build", "corpus-cache"))
     ap.add_argument("--refresh-reference", action="store_true", help="render POV-Ray again")
