@@ -146,7 +146,8 @@ def render_strale(args, scene_path, clock, out_png):
     folder = os.path.dirname(scene_path)
     with tempfile.TemporaryDirectory(prefix="corpus-strale-") as work:
         cmd = [args.strale, "+I" + scene_path, "+O" + os.path.join(work, "out.png"), "+FN8",
-               "+L" + folder] + common_switches(args, clock)
+               "+L" + folder] + (["+L" + POV_INCLUDE] if args.povray_includes else []) + \
+            common_switches(args, clock)
         status, secs, err = run_timed(cmd, work, args.timeout)
         produced = os.path.join(work, "out.png")
         if status is None:
@@ -306,7 +307,8 @@ def summary_lines(rows, args):
 
 
 def markdown(rows, args, version, strale_rev):
-    lines = ["Made by `scripts/corpus-compare.py` on %s with %s and Strale %s." % (
+    lines = ["Made by `scripts/corpus-compare.py%s` on %s with %s and Strale %s." % (
+        " --povray-includes" if args.povray_includes else "",
         time.strftime("%Y-%m-%d", time.gmtime()), version, strale_rev), ""]
     summ, silent = summary_lines(rows, args)
     lines += summ
@@ -521,6 +523,9 @@ def main():
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--jobs", type=int, default=1,
                     help="scenes rendered at once (more than 1 skews the times)")
+    ap.add_argument("--povray-includes", action="store_true",
+                    help="give Strale POV-Ray's include folder too (before its own): compares the "
+                         "renderers alone, without Strale's own versions of the material libraries")
     ap.add_argument("--timeout", type=float, default=60, help="seconds per render")
     ap.add_argument("--cache", default=os.path.join(ROOT, "build", "corpus-cache"))
     ap.add_argument("--refresh-reference", action="store_true", help="render POV-Ray again")
