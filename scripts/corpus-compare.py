@@ -211,14 +211,24 @@ def warnings_of(err):
     return len(lines), lines
 
 
-def short_warning(lines):
-    """The first warning without its file:line prefix, shortened for a table cell."""
-    if not lines:
-        return ""
-    w = re.sub(r"^\S+:\d+:\d+:\s*", "", lines[0])
-    w = re.sub(r"^warning:\s*", "", w, flags=re.I)
-    w = w.replace("|", "/")
-    return w if len(w) <= 70 else w[:67] + "..."
+def feature_of(line):
+    """A warning or error line without its place in the scene, for a table cell."""
+    w = re.sub(r"^.*?\S+:\d+:\d+:\s*(error|warning):\s*", "", line)
+    w = re.sub(r"\s*\(?\bat \S+:\d+(:\d+)?\)?", "", w)
+    w = re.sub(r"^unsupported feature( \(ignored\))?:\s*", "", w, flags=re.I)
+    w = re.sub(r"\s*\((ignored|parsed|not drawn|one layer|drawn as)[^)]*\)", "", w)
+    return w.strip().replace("|", "/")
+
+
+def short_features(lines, width=110):
+    """The distinct warnings, in the order Strale first gave them, shortened."""
+    seen = []
+    for l in lines:
+        f = feature_of(l)
+        if f and f not in seen:
+            seen.append(f)
+    text = "; ".join(seen)
+    return text if len(text) <= width else text[: width - 3] + "..."
 
 
 # ---------------------------------------------------------------------------------------------
@@ -276,12 +286,13 @@ def order_key(r):
 def write_tsv(path, rows):
     os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
     with open(path, "w") as f:
-        f.write("scene\tstatus\tssim\tpsnr\tpovray_s\tstrale_s\tratio\twarnings\tnotes\n")
+        f.write("scene\tstatus\tssim\tpsnr\tpovray_s\tstrale_s\tratio\twarnings\tnotes\t"
+                "messages\n")
         for r in rows:
             f.write("\t".join([r["scene"], r["status"], fmt(r["ssim"], 4), fmt(r["psnr"], 2),
                                fmt(r["povray_s"], 3), fmt(r["strale_s"], 3), fmt(r["ratio"], 3),
                                str(r["warnings"]) if r["warnings"] is not None else "-",
-                               r["notes"]]) + "\n")
+                               r["notes"], r["first_warning"]]) + "\n")
 
 
 def summary_lines(rows, args):
@@ -318,10 +329,12 @@ def markdown(rows, args, version, strale_rev):
                      ", ".join("`%s` (%.3f)" % (r["scene"], r["ssim"])
                                for r in sorted(silent, key=order_key)) + ".")
         lines.append("")
-    lines.append("| scene | status | SSIM | PSNR | povray s | strale s | ratio | warnings | first warning / note |")
+    lines.append("| scene | status | SSIM | PSNR | povray s | strale s | ratio | warnings | Strale's warnings (each once) / errors (notes) |")
     lines.append("|---|---|---|---|---|---|---|---|---|")
     for r in rows:
-        note = r["first_warning"] or r["notes"]
+        note = r["first_warning"]
+        if r["notes"]:
+            note = (note + " " if note else "") + "(" + r["notes"] + ")"
         lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
             r["scene"], r["status"], fmt(r["ssim"], 3), fmt(r["psnr"], 1), fmt(r["povray_s"], 2),
             fmt(r["strale_s"], 2), fmt(r["ratio"], 2),
@@ -381,15 +394,21 @@ def compare_mode(args):
             sstatus, ssecs, err = render_strale(args, scene_path, clock, out_png)
             row["strale_s"] = ssecs
             row["warnings"], wl = warnings_of(err)
-            row["first_warning"] = short_warning(wl)
-            if sstatus != "ok":
+            row["first_warning"] = short_features(wl)
+            with open(os.path.join(strale_dir, safe_name(rel) + ".log"), "w") as f:
+                f.write(err)
+            if sstatus == "strale-failed":
+                errs = [l for l in err.splitlines() if re.search(r"\berror\b", l, re.I)]
+                row["first_warning"] = "error: " + feature_of(errs[0]) if errs else "no image"
+            if pstatus != "ok":
+                # Nothing to compare against: POV-Ray's status wins, Strale's is a note.
+                row["status"] = pstatus
+                notes = notes + ["povray " + pstatus, "strale " + sstatus]
+                row["notes"] = "; ".join(notes)
+            elif sstatus != "ok":
                 row["status"] = sstatus
-                errs = [l for l in err.splitlines() if "error" in l.lower()]
-                if errs:
-                    row["first_warning"] = short_warning(errs)
-            elif pstatus != "ok":
-                row["status"] = "povray-failed" if pstatus == "povray-failed" else "timeout"
-                row["notes"] = "; ".join(notes + ["povray " + pstatus])
+                if sstatus == "timeout":
+                    row["notes"] = "; ".join(notes + ["strale timeout"])
             else:
                 ssim, psnr, cerr = compare_images(args, ref_png, out_png)
                 if ssim is None:
