@@ -453,6 +453,43 @@ def compare_mode(args):
     return 0
 
 
+def write_timing(args, rows, version, done, total):
+    """The speed table so far (it is rewritten after each scene, so a stopped run leaves one)."""
+    rows = sorted(rows, key=lambda r: (-(r["ratio"] if r["ratio"] is not None else 1e9),
+                                       r["scene"]))
+    ok = [r for r in rows if r["ratio"] is not None]
+    slow = [r for r in ok if r["ratio"] > 1.0]
+    pt, st = sum(r["povray_s"] for r in ok), sum(r["strale_s"] for r in ok)
+    progress = "" if done == total else " (partial: %d of %d scenes looked at)" % (done, total)
+    lines = ["Made by `scripts/corpus-compare.py --timing` on %s with %s and Strale %s%s: every "
+             "scene that takes POV-Ray at least %g s at %dx%d `%s`, %d threads, best of %d runs "
+             "each." % (time.strftime("%Y-%m-%d", time.gmtime()), version, strale_revision(),
+                        progress, args.min_povray, args.width, args.height, args.switches,
+                        args.threads, args.runs),
+             "",
+             "**%d scenes, %d with a ratio above 1.0**; POV-Ray %.1f s, Strale %.1f s in all "
+             "(ratio %.2f); %d did not finish in Strale." % (
+                 len(rows), len(slow), pt, st, st / pt if pt else float("nan"),
+                 len(rows) - len(ok)),
+             "",
+             "| scene | status | povray s | strale s | ratio strale/povray | SSIM |",
+             "|---|---|---|---|---|---|"]
+    for r in rows:
+        lines.append("| %s | %s | %s | %s | %s | %s |" % (
+            r["scene"], r["status"], fmt(r["povray_s"], 2), fmt(r["strale_s"], 2),
+            fmt(r["ratio"], 2), fmt(r["ssim"], 3)))
+    tsv = args.tsv or os.path.join(args.cache, "timing.tsv")
+    with open(tsv, "w") as f:
+        f.write("scene\tstatus\tpovray_s\tstrale_s\tratio\tssim\n")
+        for r in rows:
+            f.write("%s\t%s\t%s\t%s\t%s\t%s\n" % (r["scene"], r["status"], fmt(r["povray_s"], 3),
+                                                  fmt(r["strale_s"], 3), fmt(r["ratio"], 3),
+                                                  fmt(r["ssim"], 4)))
+    if args.out:
+        replace_section(args.out, "corpus-timing", "\n".join(lines) + "\n")
+    return lines[2], slow
+
+
 def timing_mode(args):
     version = povray_version()
     rels = select(args)
@@ -491,36 +528,9 @@ def timing_mode(args):
         print("[%d/%d] %-45s %-13s povray %.2f s  strale %s s  ratio %s" % (
             i, len(rels), rel, status, row["povray_s"], fmt(row["strale_s"], 2),
             fmt(row["ratio"], 2)), flush=True)
-    rows.sort(key=lambda r: (-(r["ratio"] if r["ratio"] is not None else 1e9), r["scene"]))
-    ok = [r for r in rows if r["ratio"] is not None]
-    slow = [r for r in ok if r["ratio"] > 1.0]
-    pt, st = sum(r["povray_s"] for r in ok), sum(r["strale_s"] for r in ok)
-    lines = ["Made by `scripts/corpus-compare.py --timing` on %s with %s and Strale %s: every scene "
-             "that takes POV-Ray at least %g s at %dx%d `%s`, %d threads, best of %d runs each." % (
-                 time.strftime("%Y-%m-%d", time.gmtime()), version, strale_revision(),
-                 args.min_povray, args.width, args.height, args.switches, args.threads, args.runs),
-             "",
-             "**%d scenes, %d with a ratio above 1.0**; POV-Ray %.1f s, Strale %.1f s in all "
-             "(ratio %.2f); %d did not finish in Strale." % (
-                 len(rows), len(slow), pt, st, st / pt if pt else float("nan"),
-                 len(rows) - len(ok)),
-             "",
-             "| scene | status | povray s | strale s | ratio strale/povray | SSIM |",
-             "|---|---|---|---|---|---|"]
-    for r in rows:
-        lines.append("| %s | %s | %s | %s | %s | %s |" % (
-            r["scene"], r["status"], fmt(r["povray_s"], 2), fmt(r["strale_s"], 2),
-            fmt(r["ratio"], 2), fmt(r["ssim"], 3)))
-    tsv = args.tsv or os.path.join(args.cache, "timing.tsv")
-    with open(tsv, "w") as f:
-        f.write("scene\tstatus\tpovray_s\tstrale_s\tratio\tssim\n")
-        for r in rows:
-            f.write("%s\t%s\t%s\t%s\t%s\t%s\n" % (r["scene"], r["status"], fmt(r["povray_s"], 3),
-                                                  fmt(r["strale_s"], 3), fmt(r["ratio"], 3),
-                                                  fmt(r["ssim"], 4)))
-    if args.out:
-        replace_section(args.out, "corpus-timing", "\n".join(lines) + "\n")
-    print(lines[2])
+        write_timing(args, rows, version, i, len(rels))
+    headline, slow = write_timing(args, rows, version, len(rels), len(rels))
+    print(headline)
     for r in slow:
         print("  ratio %.2f  %s" % (r["ratio"], r["scene"]))
     return 0
