@@ -248,6 +248,15 @@ def select(args):
     if args.contains:
         rx = re.compile(args.contains)
         rels = [r for r in rels if rx.search(read_text(os.path.join(args.corpus, r)))]
+    if args.prefilter_tsv:
+        keep = set()
+        with open(args.prefilter_tsv) as f:
+            for line in f:
+                cols = line.rstrip("\n").split("\t")
+                if len(cols) > 4 and cols[0] != "scene" and cols[4] not in ("-", "povray_s"):
+                    if float(cols[4]) >= args.prefilter_min:
+                        keep.add(cols[0])
+        rels = [r for r in rels if r in keep]
     if args.limit:
         rels = rels[: args.limit]
     return rels
@@ -461,6 +470,9 @@ def write_timing(args, rows, version, done, total):
     slow = [r for r in ok if r["ratio"] > 1.0]
     pt, st = sum(r["povray_s"] for r in ok), sum(r["strale_s"] for r in ok)
     progress = "" if done == total else " (partial: %d of %d scenes looked at)" % (done, total)
+    if args.prefilter_tsv:
+        progress += " (only scenes POV-Ray took at least %g s on in %s)" % (
+            args.prefilter_min, os.path.relpath(args.prefilter_tsv, ROOT))
     lines = ["Made by `scripts/corpus-compare.py --timing` on %s with %s and Strale %s%s: every "
              "scene that takes POV-Ray at least %g s at %dx%d `%s`, %d threads, best of %d runs "
              "each." % (time.strftime("%Y-%m-%d", time.gmtime()), version, strale_revision(),
@@ -567,6 +579,10 @@ def main():
     ap.add_argument("--scale", type=int, default=2, help="enlargement of the side-by-side panels")
     ap.add_argument("--timing", action="store_true", help="the speed table instead")
     ap.add_argument("--runs", type=int, default=3, help="--timing: best of this many runs")
+    ap.add_argument("--prefilter-tsv",
+                    help="only scenes POV-Ray took at least --prefilter-min s on in this TSV (a "
+                         "smaller run's corpus.tsv): a quick --timing")
+    ap.add_argument("--prefilter-min", type=float, default=1.0)
     ap.add_argument("--min-povray", type=float, default=1.0,
                     help="--timing: only scenes POV-Ray takes at least this many seconds on")
     args = ap.parse_args()
