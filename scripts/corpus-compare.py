@@ -318,18 +318,27 @@ def summary_lines(rows, args):
         len(rows), args.width, args.height, args.switches, args.threads, args.timeout,
         ", ".join("%d %s" % (counts[k], k) for k in sorted(counts))))
     out.append("")
-    out.append("**%d of %d render like POV-Ray's (SSIM >= %.2f)**; %d differ silently (no warning, "
-               "SSIM < %.2f); over the %d compared scenes POV-Ray took %.1f s and Strale %.1f s "
+    warned = [r for r in ok if r["ssim"] < GOOD_SSIM and r["warnings"]]
+    out.append("**%d of %d render like POV-Ray's (SSIM >= %.2f)**, %d of the %d both renderers "
+               "drew; below %.2f, %d say why in a warning and **%d differ silently** (no "
+               "warning). Over the %d compared scenes POV-Ray took %.1f s and Strale %.1f s "
                "(ratio strale/povray %.2f)." % (
-                   len(good), len(rows), GOOD_SSIM, len(silent), GOOD_SSIM, len(ok), pov_t, str_t,
-                   str_t / pov_t if pov_t else float("nan")))
+                   len(good), len(rows), GOOD_SSIM, len(good), len(ok), GOOD_SSIM, len(warned),
+                   len(silent), len(ok), pov_t, str_t, str_t / pov_t if pov_t else float("nan")))
     return out, silent
 
 
-def markdown(rows, args, version, strale_rev):
+def run_meta(args, version):
+    return {"date": time.strftime("%Y-%m-%d", time.gmtime()), "povray": version,
+            "strale": strale_revision(), "povray_includes": bool(args.povray_includes),
+            "width": args.width, "height": args.height, "switches": args.switches,
+            "threads": args.threads, "timeout": args.timeout}
+
+
+def markdown(rows, args, meta):
     lines = ["Made by `scripts/corpus-compare.py%s` on %s with %s and Strale %s." % (
-        " --povray-includes" if args.povray_includes else "",
-        time.strftime("%Y-%m-%d", time.gmtime()), version, strale_rev), ""]
+        " --povray-includes" if meta["povray_includes"] else "", meta["date"], meta["povray"],
+        meta["strale"]), ""]
     summ, silent = summary_lines(rows, args)
     lines += summ
     lines.append("")
@@ -443,7 +452,11 @@ def compare_mode(args):
     if args.reference_only:
         return 0
     rows.sort(key=order_key)
-    write_tsv(args.tsv or os.path.join(args.cache, "corpus.tsv"), rows)
+    tsv = args.tsv or os.path.join(args.cache, "corpus.tsv")
+    write_tsv(tsv, rows)
+    meta = run_meta(args, version)
+    with open(tsv + ".json", "w") as f:
+        json.dump(meta, f, indent=1)
     # Side-by-side pictures of the worst compared scenes.
     worst_dir = os.path.join(args.cache, "worst")
     shutil.rmtree(worst_dir, ignore_errors=True)
@@ -453,12 +466,38 @@ def compare_mode(args):
         compare_images(args, r["ref"], r["png"],
                        os.path.join(worst_dir, "%02d-%s.png" % (k, safe_name(r["scene"]))))
     if args.out:
-        replace_section(args.out, "corpus-compare", markdown(rows, args, version, strale_revision()))
+        replace_section(args.out, "corpus-compare", markdown(rows, args, meta))
     for line in summary_lines(rows, args)[0]:
         if line:
             print(line)
     print("table: %s; side by side of the %d worst: %s" % (
         args.out or "-", min(args.worst, len(compared)), worst_dir))
+    return 0
+
+
+def retable_mode(args):
+    """Makes the page again from a run's TSV (and its .json), without rendering."""
+    tsv = args.tsv or os.path.join(args.cache, "corpus.tsv")
+    with open(tsv + ".json") as f:
+        meta = json.load(f)
+    for k in ("width", "height", "switches", "threads", "timeout"):
+        setattr(args, k, meta[k])
+    rows = []
+    num = lambda v: None if v == "-" else float(v)
+    with open(tsv) as f:
+        next(f)
+        for line in f:
+            c = line.rstrip("\n").split("\t")
+            rows.append({"scene": c[0], "status": c[1], "ssim": num(c[2]), "psnr": num(c[3]),
+                         "povray_s": num(c[4]), "strale_s": num(c[5]), "ratio": num(c[6]),
+                         "warnings": None if c[7] == "-" else int(c[7]), "notes": c[8],
+                         "first_warning": c[9] if len(c) > 9 else ""})
+    rows.sort(key=order_key)
+    if args.out:
+        replace_section(args.out, "corpus-compare", markdown(rows, args, meta))
+    for line in summary_lines(rows, args)[0]:
+        if line:
+            print(line)
     return 0
 
 
@@ -578,6 +617,8 @@ def main():
     ap.add_argument("--worst", type=int, default=20, help="side-by-side pictures of this many")
     ap.add_argument("--scale", type=int, default=2, help="enlargement of the side-by-side panels")
     ap.add_argument("--timing", action="store_true", help="the speed table instead")
+    ap.add_argument("--retable", action="store_true",
+                    help="only make the page again from the last run's TSV")
     ap.add_argument("--runs", type=int, default=3, help="--timing: best of this many runs")
     ap.add_argument("--prefilter-tsv",
                     help="only scenes POV-Ray took at least --prefilter-min s on in this TSV (a "
@@ -596,6 +637,8 @@ def main():
     args.cache = os.path.abspath(args.cache)
     if shutil.which("povray") is None:
         sys.exit("povray is not installed (scripts/install-deps.sh)")
+    if args.retable:
+        return retable_mode(args)
     if not args.reference_only:
         for exe in (args.strale, args.compare):
             if not os.access(exe, os.X_OK):
