@@ -206,40 +206,43 @@ Rgb Tracer::shade(const Ray& ray, const SurfacePoint& sp, int level, double weig
                                                     sp.entering ? n_to / n_from : n_from / n_to,
                                                     pig)
                             : Rgb{};
-  if (!refl.is_zero()) {
-    double w = weight * refl.max();
+  // The transmitted direction; under total internal reflection the transmitted light goes the
+  // mirror way too and joins the reflected ray (one ray, not two alike: inside glass two would
+  // double at every bounce).
+  const Rgb tf = transmit_all > 0 ? shading::filtered(pc) : Rgb{};
+  Vec3 tdir = ray.direction;
+  bool total = false;
+  const double eta = n_from / n_to;
+  if (transmit_all > 0 && eta != 1) {
+    double k = 1 - eta * eta * (1 - cos_i * cos_i);
+    if (k < 0)
+      total = true;
+    else
+      tdir = normalize(ray.direction * eta + n * (eta * cos_i - std::sqrt(k)));
+  }
+  const Rgb mirror = total ? refl + tf : refl;
+  if (!mirror.is_zero()) {
+    double w = weight * mirror.max();
     if (w >= bailout) {
       ++st.reflected;
       Vec3 e = n * spawn_epsilon(p);
       TraceResult rr = trace(Ray{p + e, refl_dir}, level + 1, w, st, RayKind::Reflected, &media);
-      col += refl * rr.color;
+      col += mirror * rr.color;
+      if (total) alpha = 1 - transmit_all * (1 - rr.alpha);
     }
   }
-  if (transmit_all > 0) {
-    Rgb tf = shading::filtered(pc);
+  if (transmit_all > 0 && !total) {
     double w = weight * tf.max();
     if (w >= bailout) {
-      Vec3 dir = ray.direction;
-      double eta = n_from / n_to;
-      if (eta != 1) {
-        double k = 1 - eta * eta * (1 - cos_i * cos_i);
-        dir = k < 0 ? refl_dir  // total internal reflection
-                    : normalize(ray.direction * eta + n * (eta * cos_i - std::sqrt(k)));
-      }
       ++st.refracted;
       Vec3 e = n * spawn_epsilon(p);
-      const bool through = dot(dir, n) < 0;
-      // Through the surface the ray enters the object's medium or leaves it; a totally
-      // reflected ray stays where it was.
+      // Through the surface the ray enters the object's medium or leaves it.
       InteriorStack next = media;
-      if (through) {
-        if (sp.entering)
-          next.push(obj, sp.primitive.hollow);
-        else
-          next.remove(obj);
-      }
-      TraceResult tr =
-          trace(Ray{through ? p - e : p + e, dir}, level + 1, w, st, RayKind::Transmitted, &next);
+      if (sp.entering)
+        next.push(obj, sp.primitive.hollow);
+      else
+        next.remove(obj);
+      TraceResult tr = trace(Ray{p - e, tdir}, level + 1, w, st, RayKind::Transmitted, &next);
       col += tf * tr.color;
       alpha = 1 - transmit_all * (1 - tr.alpha);
     }
