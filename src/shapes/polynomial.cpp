@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "shapes/small_roots.h"
+
 namespace strale::shapes {
 
 namespace {
@@ -128,6 +130,39 @@ std::vector<double> Polynomial::roots(const Ray& world, double tmin, double tmax
   return real_roots(std::move(poly), tmin, tmax);
 }
 
+int Polynomial::small_roots(const Ray& world, double tmin, double tmax, double* out) const {
+  const int n = order_;
+  if (n > kMaxSmallDegree) return -1;
+  constexpr int K = kMaxSmallDegree + 1;
+  Vec3 o = to_world_.inverse_point(world.origin), d = to_world_.inverse_vector(world.direction);
+  // pw[a][e][k]: the coefficient of t^k in (o_a + d_a t)^e.
+  double pw[3][K][K] = {};
+  for (int a = 0; a < 3; ++a) {
+    pw[a][0][0] = 1;
+    for (int e = 1; e <= n; ++e)
+      for (int k = 0; k <= e; ++k)
+        pw[a][e][k] = (k < e ? pw[a][e - 1][k] * o[a] : 0) + (k > 0 ? pw[a][e - 1][k - 1] * d[a] : 0);
+  }
+  double poly[K] = {};
+  for (const Term& t : terms_) {
+    double xy[K] = {};
+    for (int a = 0; a <= t.i; ++a)
+      for (int b = 0; b <= t.j; ++b) xy[a + b] += pw[0][t.i][a] * pw[1][t.j][b];
+    for (int a = 0; a <= t.i + t.j; ++a)
+      for (int c = 0; c <= t.k; ++c) poly[a + c] += t.c * xy[a] * pw[2][t.k][c];
+  }
+  int top = n;
+  while (top > 0 && poly[top] == 0) --top;
+  if (top < 1) return 0;
+  if (!std::isfinite(tmax)) {  // Cauchy's bound on the roots' size
+    double bound = 0;
+    for (int k = 0; k < top; ++k) bound = std::max(bound, std::fabs(poly[k] / poly[top]));
+    tmax = std::min(tmax, 1 + bound);
+    if (!std::isfinite(tmax)) return 0;
+  }
+  return small_real_roots(poly, top, tmin, tmax, out);
+}
+
 Hit Polynomial::make_hit(const Ray& ray, double t) const {
   Hit h;
   h.t = t;
@@ -146,6 +181,12 @@ Hit Polynomial::make_hit(const Ray& ray, double t) const {
 }
 
 bool Polynomial::intersect(const Ray& ray, double tmin, double tmax, Hit& hit) const {
+  double small[kMaxSmallDegree + 1];
+  if (int n = small_roots(ray, tmin, tmax, small); n >= 0) {
+    if (n == 0) return false;
+    hit = make_hit(ray, small[0]);
+    return true;
+  }
   std::vector<double> r = roots(ray, tmin, tmax);
   if (r.empty()) return false;
   hit = make_hit(ray, r.front());
@@ -153,6 +194,11 @@ bool Polynomial::intersect(const Ray& ray, double tmin, double tmax, Hit& hit) c
 }
 
 void Polynomial::intersect_all(const Ray& ray, double tmin, std::vector<Hit>& out) const {
+  double small[kMaxSmallDegree + 1];
+  if (int n = small_roots(ray, tmin, std::numeric_limits<double>::infinity(), small); n >= 0) {
+    for (int k = 0; k < n; ++k) out.push_back(make_hit(ray, small[k]));
+    return;
+  }
   for (double t : roots(ray, tmin, std::numeric_limits<double>::infinity()))
     out.push_back(make_hit(ray, t));
 }

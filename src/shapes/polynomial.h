@@ -23,6 +23,11 @@ class Polynomial final : public Shape {
   BBox bounds() const override;
   // p at a point of the shape's own space.
   double value(const Vec3& p) const;
+  // The real roots in (tmin, tmax) of p along the ray, ascending.
+  std::vector<double> roots(const Ray& ray, double tmin, double tmax) const;
+  // The same without the heap for orders up to kMaxSmallDegree (quadrics to sextics): the count,
+  // the roots in out (at least order + 1 entries); -1 for a higher order.
+  int small_roots(const Ray& ray, double tmin, double tmax, double* out) const;
 
  protected:
   bool contains(const Vec3& p) const override { return value(to_world_.inverse_point(p)) < 0; }
@@ -32,8 +37,6 @@ class Polynomial final : public Shape {
     int i, j, k;
     double c;
   };
-  // The real roots in (tmin, tmax) of p along the ray, ascending.
-  std::vector<double> roots(const Ray& ray, double tmin, double tmax) const;
   Hit make_hit(const Ray& ray, double t) const;
 
   int order_;

@@ -238,5 +238,26 @@ TEST(ImplicitShapes, HeightFieldWaterLevelDropsTheCellsBelow) {
   EXPECT_NEAR(all.surface_height(0.5, 0.75), 0.25, 1e-12);
 }
 
+TEST(ImplicitShapes, SmallOrderRootsAgreeWithTheGeneralSolver) {
+  // Quadrics to sextics take the heap-free path; it must find the general solver's roots.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int order = 2; order <= 6; ++order) {
+    std::vector<double> coefficients;
+    // Every term of the order, in POV-Ray's term order, with random weights.
+    int terms = (order + 1) * (order + 2) * (order + 3) / 6;
+    for (int k = 0; k < terms; ++k) coefficients.push_back(u(rng));
+    shapes::Polynomial p(order, coefficients, math::Transform{});
+    for (int i = 0; i < 200; ++i) {
+      math::Ray ray{{u(rng) * 2, u(rng) * 2, u(rng) * 2}, math::normalize(Vec3(u(rng), u(rng), u(rng)))};
+      std::vector<double> general = p.roots(ray, 1e-6, 20);
+      double small[8];
+      int n = p.small_roots(ray, 1e-6, 20, small);
+      ASSERT_EQ(n, int(general.size())) << order << " " << i;
+      for (int k = 0; k < n; ++k) EXPECT_NEAR(small[k], general[k], 1e-7) << order << " " << i;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace strale::render
