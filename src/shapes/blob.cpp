@@ -67,6 +67,9 @@ Blob::Blob(std::vector<BlobComponentShape> components, double threshold, int par
     if (in.strength > 0 || threshold_ <= 0) bounds_.extend(c.box);
     comps_.push_back(c);
   }
+  std::vector<BBox> boxes;
+  for (const Comp& c : comps_) boxes.push_back(c.box);
+  comp_bvh_ = accel::Bvh(boxes);
 }
 
 Blob::~Blob() = default;
@@ -91,18 +94,32 @@ double Blob::comp_field(const Comp& c, const Vec3& p, Vec3* g) const {
   return c.strength * w * w;
 }
 
+template <class F>
+void Blob::near(const Vec3& p, F&& f) const {
+  // The components whose boxes hold p (the others add no field there), in their own order so
+  // that sums come out as a loop over every component gives them.
+  thread_local std::vector<uint32_t> held;
+  held.clear();
+  comp_bvh_.any(accel::RayInfo(Ray{p, {1, 0, 0}}), 0, 0, [&](uint32_t slot) {
+    held.push_back(comp_bvh_.order()[slot]);
+    return false;
+  });
+  std::sort(held.begin(), held.end());
+  for (uint32_t k : held) f(comps_[k]);
+}
+
 double Blob::field(const Vec3& p) const {
   double f = 0;
-  for (const Comp& c : comps_) f += comp_field(c, p, nullptr);
+  near(p, [&](const Comp& c) { f += comp_field(c, p, nullptr); });
   return f;
 }
 
 Vec3 Blob::gradient(const Vec3& p) const {
   Vec3 sum;
-  for (const Comp& c : comps_) {
+  near(p, [&](const Comp& c) {
     Vec3 g;
     if (comp_field(c, p, &g) != 0) sum += g;
-  }
+  });
   return sum;
 }
 
@@ -111,10 +128,10 @@ int Blob::strongest(const Vec3& p) const {
   // so the component adding the most field gives its own.
   double best = 0;
   int part = 0;
-  for (const Comp& c : comps_) {
+  near(p, [&](const Comp& c) {
     double f = comp_field(c, p, nullptr);
     if (f > best) best = f, part = c.part;
-  }
+  });
   return part;
 }
 
@@ -139,7 +156,16 @@ static void component_quadratic(bool transformed, const math::Transform& tf, con
 
 void Blob::spans(const Ray& ray, double lo, double hi, std::vector<Span>& out) const {
   Vec3 inv{1 / ray.direction.x, 1 / ray.direction.y, 1 / ray.direction.z};
-  for (size_t k = 0; k < comps_.size(); ++k) {
+  // The components whose boxes the ray meets, from the BVH, in their own order (so the spans
+  // come out as a loop over every component would give them).
+  thread_local std::vector<uint32_t> met;
+  met.clear();
+  comp_bvh_.any(accel::RayInfo(ray), lo, hi, [&](uint32_t slot) {
+    met.push_back(comp_bvh_.order()[slot]);
+    return false;
+  });
+  std::sort(met.begin(), met.end());
+  for (uint32_t k : met) {
     const Comp& c = comps_[k];
     double b0 = lo, b1 = hi;
     if (!c.box.intersect(ray.origin, inv, b0, b1)) continue;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "math/matrix.h"
+#include "accel/bvh.h"
 #include "shapes/shape.h"
 
 namespace strale::shapes {
@@ -63,12 +64,16 @@ class Blob final : public Shape {
   template <class F>
   void crossings(const Ray& ray, double tmin, double tmax, F&& f) const;
   Hit make_hit(const Ray& ray, double t) const;
+  // Calls f(component) for the components that may add field at p.
+  template <class F>
+  void near(const Vec3& p, F&& f) const;
   // The component contributing the most field at p (for its material).
   int strongest(const Vec3& p) const;
   // Field of component c at blob-space point p, and its gradient (if g).
   double comp_field(const Comp& c, const Vec3& p, Vec3* g) const;
 
   std::vector<Comp> comps_;
+  accel::Bvh comp_bvh_;  // over the components' boxes: a ray tests only those it meets
   double threshold_;
   bool textured_ = false;  // some component wears its own material
   BBox bounds_;
