@@ -79,10 +79,21 @@ Polynomial::Polynomial(int order, const std::vector<double>& coefficients,
           terms_.push_back({i, j, k, coefficients[index]});
 }
 
+namespace {
+// x^0 .. x^n by repeated products (n at most 35, POV-Ray's highest order).
+struct Powers {
+  double v[36];
+  Powers(double x, int n) {
+    v[0] = 1;
+    for (int e = 1; e <= n && e < 36; ++e) v[e] = v[e - 1] * x;
+  }
+};
+}  // namespace
+
 double Polynomial::value(const Vec3& p) const {
+  const Powers px(p.x, order_), py(p.y, order_), pz(p.z, order_);
   double v = 0;
-  for (const Term& t : terms_)
-    v += t.c * std::pow(p.x, t.i) * std::pow(p.y, t.j) * std::pow(p.z, t.k);
+  for (const Term& t : terms_) v += t.c * px.v[t.i] * py.v[t.j] * pz.v[t.k];
   return v;
 }
 
@@ -169,11 +180,12 @@ Hit Polynomial::make_hit(const Ray& ray, double t) const {
   h.shape = this;
   Vec3 p = to_world_.inverse_point(ray.at(t));
   Vec3 g;  // the gradient, term by term
+  const Powers ex(p.x, order_), ey(p.y, order_), ez(p.z, order_);
   for (const Term& s : terms_) {
-    double px = std::pow(p.x, s.i), py = std::pow(p.y, s.j), pz = std::pow(p.z, s.k);
-    if (s.i) g.x += s.c * s.i * std::pow(p.x, s.i - 1) * py * pz;
-    if (s.j) g.y += s.c * s.j * px * std::pow(p.y, s.j - 1) * pz;
-    if (s.k) g.z += s.c * s.k * px * py * std::pow(p.z, s.k - 1);
+    double px = ex.v[s.i], py = ey.v[s.j], pz = ez.v[s.k];
+    if (s.i) g.x += s.c * s.i * ex.v[s.i - 1] * py * pz;
+    if (s.j) g.y += s.c * s.j * px * ey.v[s.j - 1] * pz;
+    if (s.k) g.z += s.c * s.k * px * py * ez.v[s.k - 1];
   }
   Vec3 n = to_world_.normal(g);
   h.normal = length(n) > 0 ? normalize(n) : Vec3(0, 1, 0);
