@@ -165,6 +165,19 @@ int Polynomial::small_roots(const Ray& world, double tmin, double tmax, double* 
   int top = n;
   while (top > 0 && poly[top] == 0) --top;
   if (top < 1) return 0;
+  if (top == 2) {
+    // Quadrics (QCone_Y and the other shapes.inc quadrics): the roots in closed form.
+    double big = std::max({std::fabs(poly[0]), std::fabs(poly[1]), std::fabs(poly[2])});
+    if (std::fabs(poly[2]) > big * 1e-12) {
+      double r0, r1;
+      int count = 0;
+      int found = solve_half_quadratic(poly[2], 0.5 * poly[1], poly[0], r0, r1);
+      if (found < 2) return 0;  // a tangent line does not cross the surface
+      for (double r : {r0, r1})
+        if (found-- > 0 && r > tmin && r < tmax) out[count++] = r;
+      return count;
+    }
+  }
   if (!std::isfinite(tmax)) {  // Cauchy's bound on the roots' size
     double bound = 0;
     for (int k = 0; k < top; ++k) bound = std::max(bound, std::fabs(poly[k] / poly[top]));
