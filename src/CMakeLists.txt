@@ -14,9 +14,11 @@ set(STRALE_PARTS
   accel
   shading
   render
+  gi
   app/strale
   app/strale-curve
   app/strale-mesh
+  app/strale-radiosity
 )
 foreach(part IN LISTS STRALE_PARTS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)

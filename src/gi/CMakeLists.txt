@@ -1,0 +1,12 @@
+# Classical radiosity: elements, form factors, solvers, meshing of scenes, output.
+add_library(strale_gi STATIC
+  polygon.cpp
+  model.cpp
+  form_factor.cpp
+  visibility.cpp
+  hemicube.cpp
+  form_factor_matrix.cpp
+  solvers.cpp
+  patch_grid.cpp
+)
+target_link_libraries(strale_gi PUBLIC strale_math strale_options Threads::Threads)

@@ -1,0 +1,43 @@
+// Visibility between points of a model: a small bounding volume hierarchy over the triangles of
+// the occluding elements (gi keeps its own so that it needs nothing of the renderer).
+#pragma once
+
+#include <vector>
+
+#include "gi/model.h"
+
+namespace strale::gi {
+
+class Visibility {
+ public:
+  explicit Visibility(const Model& model);
+
+  // True when no occluding element crosses the open segment from a to b. Crossings within
+  // `margin` (a fraction of the length) of either end are ignored: the ends lie on elements.
+  bool visible(const Vec3& a, const Vec3& b, double margin = 1e-6) const;
+
+  // The nearest element hit by origin + t * dir, t in (t_min, t_max); -1 when none.
+  long nearest(const Vec3& origin, const Vec3& dir, double t_min, double t_max) const;
+
+  std::size_t triangles() const { return tris_.size(); }
+
+ private:
+  struct Tri {
+    Vec3 a, e1, e2;
+    Index element;
+  };
+  struct Node {
+    Vec3 lo, hi;
+    Index start = 0, count = 0;  // leaf: tris_[start, start + count); inner: children start, +1
+  };
+  void build(Index node, Index begin, Index end, std::vector<Index>& order,
+             const std::vector<Vec3>& centers);
+  template <class Visit>
+  void traverse(const Vec3& origin, const Vec3& dir, double t_min, double& t_max,
+                Visit&& visit) const;
+
+  std::vector<Tri> tris_;
+  std::vector<Node> nodes_;
+};
+
+}  // namespace strale::gi
