@@ -8,5 +8,12 @@ add_library(strale_gi STATIC
   form_factor_matrix.cpp
   solvers.cpp
   patch_grid.cpp
+  materials.cpp
+  shape_pieces.cpp
+  meshing.cpp
+  direct_light.cpp
+  display.cpp
+  output.cpp
+  radiosity.cpp
 )
-target_link_libraries(strale_gi PUBLIC strale_math strale_options Threads::Threads)
+target_link_libraries(strale_gi PUBLIC strale_scene strale_math strale_options Threads::Threads)

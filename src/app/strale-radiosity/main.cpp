@@ -1,0 +1,122 @@
+// strale-radiosity: the classical radiosity method on a POV-Ray scene; writes the
+// view-independent solution as a mesh with vertex colours and a per-surface report.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+
+#include "app/strale-radiosity/options.h"
+#include "gi/meshing.h"
+#include "gi/output.h"
+#include "gi/radiosity.h"
+#include "math/bbox.h"
+#include "sdl/parse.h"
+
+using namespace strale;
+namespace fs = std::filesystem;
+
+namespace {
+
+void warn(const std::string& text) { std::fprintf(stderr, "%s\n", text.c_str()); }
+
+int run(const app::RadiosityCommand& cmd) {
+  gi::MeshFormat format{};
+  if (!cmd.output.empty() && !gi::format_from_path(cmd.output, format)) {
+    std::fprintf(stderr, "strale-radiosity: error: cannot tell the format of '%s' (use .ply, "
+                         ".obj, .wrl or .inc)\n", cmd.output.c_str());
+    return 2;
+  }
+  if (!fs::exists(cmd.scene)) {
+    std::fprintf(stderr, "strale-radiosity: error: cannot open scene file '%s'\n",
+                 cmd.scene.c_str());
+    return 1;
+  }
+  sdl::ParseOptions popt;
+  popt.library_paths = cmd.library_paths;
+  if (std::string own = sdl::default_include_dir(); !own.empty()) popt.library_paths.push_back(own);
+  popt.warning_stream = warn;
+  popt.debug_stream = [](const std::string& t) { std::fputs(t.c_str(), stderr); };
+  scene::Scene scene;
+  try {
+    scene = sdl::parse_file(cmd.scene, popt);
+  } catch (const sdl::ParseError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 1;
+  }
+
+  gi::MeshingOptions mopt;
+  mopt.warn = warn;
+  double size = 0;
+  if (cmd.element_size) {
+    size = *cmd.element_size;
+  } else {
+    // A coarse pass for the scene's extent: elements of 1/16 of its largest side.
+    gi::MeshingOptions coarse;
+    coarse.element_size = 1e30;
+    math::BBox b;
+    for (const math::Vec3& v : gi::mesh_scene(scene, coarse).vertices) b.extend(v);
+    size = max_component(b.size()) / 16;
+  }
+  mopt.element_size = size;
+  const gi::Model model = gi::mesh_scene(scene, mopt);
+
+  gi::RadiosityOptions ropt;
+  ropt.solver = cmd.solver;
+  ropt.form_factors.method = cmd.form_factors;
+  ropt.form_factors.hemicube_resolution = cmd.hemicube_resolution;
+  ropt.form_factors.threads =
+      cmd.threads > 0 ? cmd.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  ropt.solve.tolerance = cmd.tolerance;
+  ropt.solve.max_iterations = cmd.iterations ? *cmd.iterations
+                              : cmd.solver == gi::SolverKind::Shooting
+                                  ? int(std::min<std::size_t>(100 * model.size(), 1u << 30))
+                                  : 1000;
+  const gi::RadiosityResult r = gi::solve_radiosity(model, scene.lights, ropt, warn);
+
+  std::printf("elements\t%zu\n", model.size());
+  std::printf("element size\t%g\n", size);
+  std::printf("solver\t%s\n", gi::solver_name(cmd.solver));
+  std::printf("links\t%s\n", "-");
+  std::printf("iterations\t%d\n", r.solution.iterations);
+  std::printf("final residual\t%.6g\n",
+              r.solution.residual.empty() ? 0.0 : r.solution.residual.back());
+  std::printf("emitted power\t%.6g\n", r.balance.emitted);
+  std::printf("absorbed power\t%.6g\n", r.balance.absorbed);
+  std::printf("escaped power\t%.6g\n", r.balance.escaped);
+  std::printf("form factors\t%.3f s\nsolve\t%.3f s\n", r.form_factor_seconds, r.solve_seconds);
+
+  if (!cmd.output.empty()) {
+    double extent = 0;
+    math::BBox b;
+    for (const math::Vec3& v : model.vertices) b.extend(v);
+    extent = length(b.size());
+    gi::write_mesh(cmd.output, format, model, gi::vertex_values(model, r.solution.radiosity),
+                   1e-5 * extent);
+  }
+  if (!cmd.report.empty())
+    gi::write_report(cmd.report, model, gi::surface_means(model, r.solution.radiosity));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const app::RadiosityCommand cmd =
+        app::parse_radiosity_command(std::vector<std::string>(argv + 1, argv + argc));
+    if (cmd.help) {
+      std::fputs(app::radiosity_usage().c_str(), stdout);
+      return 0;
+    }
+    return run(cmd);
+  } catch (const app::CommandError& e) {
+    std::fprintf(stderr, "strale-radiosity: %s\n%s", e.what(), app::radiosity_usage().c_str());
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "strale-radiosity: error: out of memory\n");
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "strale-radiosity: error: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,26 @@
+// A surface's radiosity material from its POV-Ray texture: emission E = pigment x finish
+// emission, reflectance rho = pigment x diffuse, both RGB. A patterned pigment or texture has no
+// single colour: it gets the mean of its map (said once through `warn`).
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "gi/model.h"
+#include "scene/description.h"
+
+namespace strale::gi {
+
+struct SurfaceMaterial {
+  Rgb emission, reflectance;
+};
+
+// `texture` null: POV-Ray's default texture (black pigment, default finish).
+SurfaceMaterial surface_material(const scene::Texture* texture,
+                                 const std::function<void(const std::string&)>& warn);
+
+// A pigment's single colour: its own for a solid pigment, else the mean of its colour map or of
+// its entries (`approximated` set then).
+Rgb pigment_colour(const scene::Pigment* pigment, bool& approximated);
+
+}  // namespace strale::gi

@@ -1,0 +1,230 @@
+#include "gi/meshing.h"
+
+#include <cmath>
+#include <set>
+
+#include "gi/materials.h"
+#include "gi/patch_grid.h"
+#include "gi/shape_pieces.h"
+#include "math/bbox.h"
+
+namespace strale::gi {
+
+namespace {
+
+using math::Transform;
+
+// A piece waiting to become elements: planes wait for the bounds of everything else.
+struct Pending {
+  Piece piece;
+  const scene::Plane* plane = nullptr;
+  Transform plane_transform;
+  SurfaceMaterial front, back;
+  int object = 0;  // 0-based
+};
+
+class Mesher {
+ public:
+  Mesher(const MeshingOptions& o) : opt_(o) {}
+
+  void object(const scene::Object& obj, const Transform& parent, const scene::Texture* texture,
+              const scene::Texture* interior_texture, int index) {
+    const Transform w = obj.transform.then(parent);
+    if (obj.texture) {
+      texture = obj.texture.get();
+      interior_texture = nullptr;
+    }
+    if (obj.interior_texture) interior_texture = obj.interior_texture.get();
+    where_ = &obj.where;
+    std::visit([&](const auto& s) { shape(s, w, texture, interior_texture, index); }, obj.shape);
+  }
+
+  std::vector<Pending> pending;
+
+ private:
+  void add(Piece&& p, const scene::Texture* t, const scene::Texture* it, int index) {
+    if (p.faces.empty()) return;
+    Pending q;
+    q.piece = std::move(p);
+    q.front = surface_material(t, warn_once_fn());
+    q.back = it ? surface_material(it, warn_once_fn()) : q.front;
+    q.object = index;
+    pending.push_back(std::move(q));
+  }
+
+  std::function<void(const std::string&)> warn_once_fn() {
+    return [this](const std::string& m) { warn_once(m); };
+  }
+  void warn_once(const std::string& message) {
+    if (opt_.warn && said_.insert(message).second) opt_.warn(message);
+  }
+  void skipped(const std::string& what) {
+    warn_once(where_->str() + ": warning: radiosity does not mesh " + what +
+              " yet: it is left out");
+  }
+
+  template <class Make>
+  void simple(Make&& make, const scene::Texture* t, const scene::Texture* it, int index) {
+    Piece p;
+    if (make(p)) add(std::move(p), t, it, index);
+  }
+
+  void shape(const scene::Sphere& s, const Transform& w, const scene::Texture* t,
+             const scene::Texture* it, int i) {
+    simple([&](Piece& p) { return sphere_piece(s, w, opt_.element_size, p); }, t, it, i);
+  }
+  void shape(const scene::Box& b, const Transform& w, const scene::Texture* t,
+             const scene::Texture* it, int i) {
+    simple([&](Piece& p) { return box_piece(b, w, opt_.element_size, p); }, t, it, i);
+  }
+  void shape(const scene::Cylinder& c, const Transform& w, const scene::Texture* t,
+             const scene::Texture* it, int i) {
+    simple([&](Piece& p) { return cylinder_piece(c, w, opt_.element_size, p); }, t, it, i);
+  }
+  void shape(const scene::Cone& c, const Transform& w, const scene::Texture* t,
+             const scene::Texture* it, int i) {
+    simple([&](Piece& p) { return cone_piece(c, w, opt_.element_size, p); }, t, it, i);
+  }
+  void shape(const scene::Disc& d, const Transform& w, const scene::Texture* t,
+             const scene::Texture* it, int i) {
+    simple([&](Piece& p) { return disc_piece(d, w, opt_.element_size, p); }, t, it, i);
+  }
+  void shape(const scene::Triangle& tr, const Transform& w, const scene::Texture* t,
+             const scene::Texture* it, int i) {
+    simple([&](Piece& p) {
+      return triangle_piece(w.point(tr.a), w.point(tr.b), w.point(tr.c), opt_.element_size, p);
+    }, t, it, i);
+  }
+  void shape(const scene::SmoothTriangle& tr, const Transform& w, const scene::Texture* t,
+             const scene::Texture* it, int i) {
+    // Radiosity is flat per element: the interpolated normals only change shading.
+    simple([&](Piece& p) {
+      return triangle_piece(w.point(tr.a), w.point(tr.b), w.point(tr.c), opt_.element_size, p);
+    }, t, it, i);
+  }
+  void shape(const scene::Polygon& poly, const Transform& w, const scene::Texture* t,
+             const scene::Texture* it, int i) {
+    bool holes = false;
+    simple([&](Piece& p) { return polygon_piece(poly, w, opt_.element_size, p, holes); }, t, it,
+           i);
+    if (holes) skipped("a polygon's holes and further loops");
+  }
+  void shape(const scene::Mesh& m, const Transform& w, const scene::Texture* t,
+             const scene::Texture* it, int i) {
+    if (!m.file.empty() && m.faces.empty()) {
+      skipped("a mesh read from a file");
+      return;
+    }
+    if (!m.textures.empty()) skipped("mesh2's per-triangle textures (the object's texture is used)");
+    Piece p;
+    for (const auto& f : m.faces) {
+      const int n = int(m.vertices.size());
+      if (f[0] < 0 || f[1] < 0 || f[2] < 0 || f[0] >= n || f[1] >= n || f[2] >= n) continue;
+      triangle_piece(w.point(m.vertices[f[0]]), w.point(m.vertices[f[1]]),
+                     w.point(m.vertices[f[2]]), opt_.element_size, p);
+    }
+    p.solid = m.inside_vector.has_value();
+    add(std::move(p), t, it, i);
+  }
+  void shape(const scene::Plane& pl, const Transform& w, const scene::Texture* t,
+             const scene::Texture* it, int i) {
+    Pending q;
+    q.plane = &pl;
+    q.plane_transform = w;
+    q.front = surface_material(t, warn_once_fn());
+    q.back = it ? surface_material(it, warn_once_fn()) : q.front;
+    q.object = i;
+    pending.push_back(std::move(q));
+  }
+  void shape(const scene::Csg& c, const Transform& w, const scene::Texture* t,
+             const scene::Texture* it, int i) {
+    if (c.kind == scene::CsgKind::Intersection || c.kind == scene::CsgKind::Difference) {
+      skipped(c.kind == scene::CsgKind::Intersection ? "intersection" : "difference");
+      return;
+    }
+    if (c.kind == scene::CsgKind::Merge)
+      warn_once(where_->str() + ": warning: radiosity meshes a merge as a union (the surfaces "
+                                "inside it are kept)");
+    const scene::SourceLocation* here = where_;
+    for (const auto& child : c.children)
+      if (child) object(*child, w, t, it, i);
+    where_ = here;
+  }
+  template <class Other>
+  void shape(const Other&, const Transform&, const scene::Texture*, const scene::Texture*, int) {
+    skipped("this shape");
+  }
+  void shape(const scene::Unsupported& u, const Transform&, const scene::Texture*,
+             const scene::Texture*, int) {
+    skipped(u.what);
+  }
+
+  const MeshingOptions& opt_;
+  const scene::SourceLocation* where_ = nullptr;
+  std::set<std::string> said_;
+};
+
+std::string file_line(const scene::SourceLocation& w) {
+  return (w.file ? *w.file : std::string("<unknown>")) + ":" + std::to_string(w.line);
+}
+
+}  // namespace
+
+Model mesh_scene(const scene::Scene& scene, const MeshingOptions& options) {
+  if (!(options.element_size > 0) || !std::isfinite(options.element_size))
+    throw MeshingError("the element size must be a positive number (got " +
+                       std::to_string(options.element_size) + ")");
+  Mesher mesher(options);
+  Model model;
+  for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+    const scene::Object& obj = *scene.objects[k];
+    const std::string src = file_line(obj.where);
+    model.surfaces.push_back({int(k + 1), Side::Front, src});
+    model.surfaces.push_back({int(k + 1), Side::Back, src});
+    mesher.object(obj, Transform(), nullptr, nullptr, int(k));
+  }
+  // The bounds of the finite surfaces clip the planes.
+  math::BBox bounds;
+  for (const Pending& p : mesher.pending)
+    for (const Vec3& v : p.piece.vertices) bounds.extend(v);
+  if (bounds.empty())
+    throw MeshingError("the scene has no finite surface to mesh (radiosity needs at least one "
+                       "sphere, box, triangle, mesh or other bounded shape)");
+  for (Pending& p : mesher.pending) {
+    if (!p.plane) continue;
+    if (!plane_piece(*p.plane, p.plane_transform, bounds.lo, bounds.hi, options.element_size,
+                     p.piece) &&
+        options.warn)
+      options.warn("warning: a plane misses the bounds of the scene's finite objects: it is "
+                   "left out");
+  }
+  const double tolerance = 1e-9 * std::max(1.0, length(bounds.size()));
+  // Surfaces' elements in object order, front then back, each side with its own corners.
+  for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+    for (Side side : {Side::Front, Side::Back}) {
+      const Index surface = Index(2 * k + (side == Side::Back ? 1 : 0));
+      const Index first_vertex = Index(model.vertices.size());
+      const Index first_element = Index(model.size());
+      for (const Pending& p : mesher.pending) {
+        if (p.object != int(k)) continue;
+        const SurfaceMaterial& m = side == Side::Front ? p.front : p.back;
+        const Index base = Index(model.vertices.size());
+        model.vertices.insert(model.vertices.end(), p.piece.vertices.begin(),
+                              p.piece.vertices.end());
+        for (const auto& f : p.piece.faces) {
+          Index ids[Poly::kMax];
+          const int n = int(std::min<std::size_t>(f.size(), Poly::kMax));
+          for (int c = 0; c < n; ++c)
+            ids[c] = base + f[side == Side::Front ? c : n - 1 - c];
+          model.add_element(ids, n, m.emission, m.reflectance, surface, side == Side::Front);
+        }
+      }
+      weld(model, first_vertex, first_element, tolerance);
+    }
+  }
+  if (model.size() == 0)
+    throw MeshingError("no surface of the scene could be meshed for radiosity");
+  return model;
+}
+
+}  // namespace strale::gi

@@ -1,0 +1,32 @@
+// A scene's surfaces into radiosity elements: every top-level object, both sides (front along
+// the surface normal or outside a solid, back the other side or the inside), each with its own
+// corners so the two sides keep their own vertex values.
+#pragma once
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+#include "gi/model.h"
+#include "scene/description.h"
+
+namespace strale::gi {
+
+struct MeshingOptions {
+  double element_size = 1;  // target edge length, world units
+  std::function<void(const std::string&)> warn;  // one "file:line:column: warning: ..." per call
+};
+
+// A scene that cannot be meshed (element size not positive, nothing finite to mesh).
+struct MeshingError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Shapes meshed: sphere, box, cylinder, cone, disc, triangle, smooth_triangle, polygon (first
+// loop), mesh and mesh2 (inline data), union and merge of those; planes are clipped to the
+// bounds of everything else. Other shapes and intersection/difference are skipped with a
+// warning naming them. Model::surfaces holds one entry per top-level object and side, in order
+// (object k's front is surface 2(k-1), its back 2(k-1)+1), whether or not it got elements.
+Model mesh_scene(const scene::Scene& scene, const MeshingOptions& options);
+
+}  // namespace strale::gi
