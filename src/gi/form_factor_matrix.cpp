@@ -71,8 +71,20 @@ double analytic_coupling(const Model& model, Index i, Index j) {
   const Index s = i_small ? i : j, t = i_small ? j : i;
   const double size = std::sqrt(std::max(ei.area, ej.area));
   const double d = length(ei.center - ej.center);
+  const Element& es = model.elements[s];
+  // Far apart the integrand is smooth: the centre alone (error ~ (size / d)^2), or the edge
+  // midpoints of the fan triangles (exact for quadratics).
+  if (d > 24 * size) return es.area * point_to_polygon(es.center, es.normal, model.polygon(t));
+  if (d > 6 * size) {
+    std::array<QuadraturePoint, 7 * Poly::kMax> q;
+    const Poly target = model.polygon(t);
+    const int count = quadrature(model.polygon(s), false, q);
+    double sum = 0;
+    for (int k = 0; k < count; ++k) sum += q[k].w * point_to_polygon(q[k].x, es.normal, target);
+    return sum;
+  }
   const int levels = d > 4 * size ? 0 : d > 2 * size ? 1 : 3;
-  return model.elements[s].area * polygon_to_polygon(model.polygon(s), model.polygon(t), levels);
+  return es.area * polygon_to_polygon(model.polygon(s), model.polygon(t), levels);
 }
 
 double visible_fraction(const Model& model, const Visibility& vis, Index i, Index j, int rays) {
@@ -84,11 +96,17 @@ double visible_fraction(const Model& model, const Visibility& vis, Index i, Inde
   const double seed_i = std::fmod((i * 0.6180339887498949) + j * 0.4142135623730950, 1.0);
   const double seed_j = std::fmod((j * 0.6180339887498949) + i * 0.7320508075688772, 1.0);
   int seen = 0;
-  for (int k = 0; k < rays; ++k) {
+  auto ray = [&](int k) {
     const Vec3 a = sample_point(pi, k, rays, seed_i) + ei.normal * lift;
     const Vec3 b = sample_point(pj, (k * 7 + 3) % rays, rays, seed_j) + ej.normal * lift;
-    if (vis.visible(a, b)) ++seen;
-  }
+    return vis.visible(a, b);
+  };
+  // A first quarter of the rays; when they agree the pair is taken as wholly (in)visible, the
+  // common case, else all rays are cast.
+  const int first = std::max(1, std::min(rays, 4));
+  for (int k = 0; k < first; ++k) seen += ray(k);
+  if (seen == 0 || seen == first) return double(seen) / first;
+  for (int k = first; k < rays; ++k) seen += ray(k);
   return double(seen) / rays;
 }
 

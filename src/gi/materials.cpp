@@ -51,7 +51,8 @@ const scene::Texture* plain_texture(const scene::Texture* t, bool& approximated)
 }  // namespace
 
 SurfaceMaterial surface_material(const scene::Texture* texture,
-                                 const std::function<void(const std::string&)>& warn) {
+                                 const std::function<void(const std::string&)>& warn,
+                                 const Rgb* ambient_light) {
   bool approximated = false;
   const scene::Texture* t = plain_texture(texture, approximated);
   const Rgb pigment = pigment_colour(t ? t->pigment.get() : nullptr, approximated);
@@ -61,7 +62,9 @@ SurfaceMaterial surface_material(const scene::Texture* texture,
     warn(texture->where.str() + ": warning: radiosity uses one colour per surface: this patterned "
                                 "or layered texture gives the mean of its colours");
   SurfaceMaterial m;
-  m.emission = pigment * Rgb{f.emission.r, f.emission.g, f.emission.b};
+  Rgb emits{f.emission.r, f.emission.g, f.emission.b};
+  if (ambient_light) emits += Rgb{f.ambient.r, f.ambient.g, f.ambient.b} * *ambient_light;
+  m.emission = pigment * emits;
   m.reflectance = pigment * f.diffuse;
   return m;
 }

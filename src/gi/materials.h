@@ -15,9 +15,12 @@ struct SurfaceMaterial {
   Rgb emission, reflectance;
 };
 
-// `texture` null: POV-Ray's default texture (black pigment, default finish).
+// `texture` null: POV-Ray's default texture (black pigment, default finish). With
+// `ambient_light` set (a scene with radiosity { }, where POV-Ray 3.7 lets ambient surfaces light
+// others) the finish's ambient x ambient_light emits too.
 SurfaceMaterial surface_material(const scene::Texture* texture,
-                                 const std::function<void(const std::string&)>& warn);
+                                 const std::function<void(const std::string&)>& warn,
+                                 const Rgb* ambient_light = nullptr);
 
 // A pigment's single colour: its own for a solid pigment, else the mean of its colour map or of
 // its entries (`approximated` set then).

@@ -21,6 +21,7 @@ struct Pending {
   Transform plane_transform;
   SurfaceMaterial front, back;
   int object = 0;  // 0-based
+  bool no_shadow = false;
 };
 
 class Mesher {
@@ -36,7 +37,10 @@ class Mesher {
     }
     if (obj.interior_texture) interior_texture = obj.interior_texture.get();
     where_ = &obj.where;
+    const bool outer_no_shadow = no_shadow_;
+    no_shadow_ = no_shadow_ || obj.no_shadow;
     std::visit([&](const auto& s) { shape(s, w, texture, interior_texture, index); }, obj.shape);
+    no_shadow_ = outer_no_shadow;
   }
 
   std::vector<Pending> pending;
@@ -46,10 +50,16 @@ class Mesher {
     if (p.faces.empty()) return;
     Pending q;
     q.piece = std::move(p);
-    q.front = surface_material(t, warn_once_fn());
-    q.back = it ? surface_material(it, warn_once_fn()) : q.front;
-    q.object = index;
+    material(q, t, it, index);
     pending.push_back(std::move(q));
+  }
+
+  void material(Pending& q, const scene::Texture* t, const scene::Texture* it, int index) {
+    const Rgb* ambient = opt_.ambient_light ? &*opt_.ambient_light : nullptr;
+    q.front = surface_material(t, warn_once_fn(), ambient);
+    q.back = it ? surface_material(it, warn_once_fn(), ambient) : q.front;
+    q.object = index;
+    q.no_shadow = no_shadow_;
   }
 
   std::function<void(const std::string&)> warn_once_fn() {
@@ -131,9 +141,7 @@ class Mesher {
     Pending q;
     q.plane = &pl;
     q.plane_transform = w;
-    q.front = surface_material(t, warn_once_fn());
-    q.back = it ? surface_material(it, warn_once_fn()) : q.front;
-    q.object = i;
+    material(q, t, it, i);
     pending.push_back(std::move(q));
   }
   void shape(const scene::Csg& c, const Transform& w, const scene::Texture* t,
@@ -161,6 +169,7 @@ class Mesher {
 
   const MeshingOptions& opt_;
   const scene::SourceLocation* where_ = nullptr;
+  bool no_shadow_ = false;
   std::set<std::string> said_;
 };
 
@@ -216,7 +225,8 @@ Model mesh_scene(const scene::Scene& scene, const MeshingOptions& options) {
           const int n = int(std::min<std::size_t>(f.size(), Poly::kMax));
           for (int c = 0; c < n; ++c)
             ids[c] = base + f[side == Side::Front ? c : n - 1 - c];
-          model.add_element(ids, n, m.emission, m.reflectance, surface, side == Side::Front);
+          if (model.add_element(ids, n, m.emission, m.reflectance, surface, side == Side::Front))
+            model.elements.back().casts_shadows = !p.no_shadow;
         }
       }
       weld(model, first_vertex, first_element, tolerance);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -15,6 +16,8 @@ namespace strale::gi {
 struct MeshingOptions {
   double element_size = 1;  // target edge length, world units
   std::function<void(const std::string&)> warn;  // one "file:line:column: warning: ..." per call
+  // Finish ambient x this emits too (see surface_material); unset: only finish emission emits.
+  std::optional<Rgb> ambient_light;
 };
 
 // A scene that cannot be meshed (element size not positive, nothing finite to mesh).

@@ -33,6 +33,9 @@ struct Element {
   Index surface = 0;
   // False for the back of a surface, which lies on its front: visibility tests each place once.
   bool occludes = true;
+  // False for objects marked no_shadow: they still block light between elements, but not the
+  // first shot from the scene's light sources.
+  bool casts_shadows = true;
 };
 
 struct Model {

@@ -25,7 +25,7 @@ RadiosityResult solve_radiosity(const Model& model, const std::vector<scene::Lig
     throw std::runtime_error("the hierarchical solver is not written yet");
   RadiosityResult r;
   const Visibility visibility(model);
-  r.direct = direct_light(model, lights, visibility, warn);
+  r.direct = direct_light(model, lights, Visibility(model, true), warn);
   std::vector<Rgb> emission(model.size());
   for (std::size_t i = 0; i < model.size(); ++i)
     emission[i] = model.elements[i].emission + model.elements[i].reflectance * r.direct[i];

@@ -40,9 +40,10 @@ bool hit_box(const Vec3& o, const Vec3& inv_d, const Vec3& lo, const Vec3& hi, d
 
 }  // namespace
 
-Visibility::Visibility(const Model& model) {
+Visibility::Visibility(const Model& model, bool light_shadows) {
   for (Index e = 0; e < model.size(); ++e) {
     if (!model.elements[e].occludes) continue;
+    if (light_shadows && !model.elements[e].casts_shadows) continue;
     const Poly p = model.polygon(e);
     for (int i = 1; i + 1 < p.n; ++i) tris_.push_back({p[0], p[i] - p[0], p[i + 1] - p[0], e});
   }

@@ -10,7 +10,8 @@ namespace strale::gi {
 
 class Visibility {
  public:
-  explicit Visibility(const Model& model);
+  // `light_shadows`: only the elements that cast shadows of light sources (not no_shadow).
+  explicit Visibility(const Model& model, bool light_shadows = false);
 
   // True when no occluding element crosses the open segment from a to b. Crossings within
   // `margin` (a fraction of the length) of either end are ignored: the ends lie on elements.

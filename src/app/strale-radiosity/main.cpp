@@ -46,6 +46,11 @@ int run(const app::RadiosityCommand& cmd) {
 
   gi::MeshingOptions mopt;
   mopt.warn = warn;
+  // POV-Ray 3.7 lets ambient surfaces light the others when radiosity is on.
+  if (scene.settings.radiosity) {
+    const scene::Color& a = scene.settings.ambient_light;
+    mopt.ambient_light = gi::Rgb{a.r, a.g, a.b};
+  }
   double size = 0;
   if (cmd.element_size) {
     size = *cmd.element_size;
