@@ -65,6 +65,10 @@ double Hemicube::row(const Model& model, const Vec3& at, const Vec3& n, long sel
   std::vector<Poly> local(model.size());
   for (Index j = 0; j < model.size(); ++j) {
     if (long(j) == self) continue;
+    // Only an element's front radiates: one seen from behind is culled (the two sides of a
+    // thin surface lie on each other, and the depth buffer could not tell them apart).
+    const Element& ej = model.elements[j];
+    if (dot(ej.normal, at - ej.center) <= 0) continue;
     const Poly p = model.polygon(j);
     Poly q;
     for (int k = 0; k < p.n; ++k) {

@@ -21,7 +21,8 @@ class Hemicube {
   explicit Hemicube(int resolution);
 
   // Adds F(from the point `at` with unit normal `n` -> element j) into row[j] for every element
-  // the hemicube sees (row has model.size() entries); `self` is skipped. Returns the sum of the
+  // the hemicube sees (row has model.size() entries); `self` and elements facing away from the
+  // point are skipped. Returns the sum of the
   // delta form factors of pixels that see nothing (the fraction leaving the scene).
   double row(const Model& model, const Vec3& at, const Vec3& n, long self,
              std::vector<double>& row);
