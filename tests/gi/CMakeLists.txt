@@ -6,3 +6,13 @@ add_executable(gi_test
 )
 target_link_libraries(gi_test PRIVATE strale_gi GTest::gtest_main)
 gtest_discover_tests(gi_test)
+
+# The tool's tests run the real executable.
+if(TARGET strale-radiosity)
+  add_executable(gi_tool_test tool_test.cpp)
+  target_link_libraries(gi_tool_test PRIVATE GTest::gtest_main)
+  add_dependencies(gi_tool_test strale-radiosity)
+  target_compile_definitions(gi_tool_test PRIVATE
+    STRALE_RADIOSITY_TOOL="$<TARGET_FILE:strale-radiosity>")
+  gtest_discover_tests(gi_tool_test PROPERTIES TIMEOUT 300)
+endif()

@@ -1,0 +1,156 @@
+// strale-radiosity end to end: closed forms through the real tool, the report's format, and bad
+// input (clear message, non-zero exit, nothing written).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int status;
+  std::string err;
+};
+
+class Tool : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("strale_radiosity_" + std::string(::testing::UnitTest::GetInstance()
+                                                  ->current_test_info()
+                                                  ->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  Outcome run(const std::string& args) {
+    const std::string err = (dir_ / "stderr.txt").string();
+    const std::string cmd = std::string(STRALE_RADIOSITY_TOOL) + " " + args + " > " +
+                            (dir_ / "stdout.txt").string() + " 2> " + err;
+    const int rc = std::system(cmd.c_str());
+    std::ifstream in(err);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return {WEXITSTATUS(rc), ss.str()};
+  }
+  // Rows of the report, split at tabs.
+  std::vector<std::vector<std::string>> report(const std::string& path) {
+    std::ifstream in(path);
+    std::vector<std::vector<std::string>> rows;
+    std::string line;
+    while (std::getline(in, line)) {
+      std::vector<std::string> cells;
+      std::stringstream ss(line);
+      std::string cell;
+      while (std::getline(ss, cell, '\t')) cells.push_back(cell);
+      rows.push_back(cells);
+    }
+    return rows;
+  }
+  fs::path dir_;
+};
+
+const char* kSquares = R"(
+// Two parallel unit squares at distance 1: the lower emits E = 2 (diffuse 0), the upper reflects.
+polygon { 5, <0,0,0>, <1,0,0>, <1,0,1>, <0,0,1>, <0,0,0>
+  pigment { rgb 1 } finish { emission 2 diffuse 0 ambient 0 } }
+polygon { 5, <0,1,0>, <1,1,0>, <1,1,1>, <0,1,1>, <0,1,0>
+  pigment { rgb <1, 0.5, 0.25> } finish { diffuse 0.5 ambient 0 } }
+)";
+
+TEST_F(Tool, TwoSquaresGiveRhoFE) {
+  const std::string scene = write("squares.pov", kSquares);
+  for (const char* method : {"analytic", "raycast", "hemicube"}) {
+    const std::string tsv = (dir_ / "r.tsv").string();
+    const Outcome r = run(scene + " --element-size 0.125 --form-factors " + method + " --report " + tsv);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto rows = report(tsv);
+    ASSERT_EQ(rows.size(), 5u);
+    EXPECT_EQ(rows[0], (std::vector<std::string>{"object", "source", "side", "area", "r", "g", "b"}));
+    // The upper square's lit side is its front (the polygon's normal points down, -y).
+    ASSERT_EQ(rows[3].size(), 7u);
+    EXPECT_EQ(rows[3][0], "2");
+    EXPECT_EQ(rows[3][1], scene + ":5");  // the raw string starts with a line break
+    EXPECT_EQ(rows[3][2], "front");
+    EXPECT_NEAR(std::stod(rows[3][3]), 1.0, 1e-9);
+    const double F = 0.199825, E = 2;
+    EXPECT_NEAR(std::stod(rows[3][4]), 0.5 * 1.0 * F * E, 0.01 * 0.5 * F * E) << method;
+    EXPECT_NEAR(std::stod(rows[3][5]), 0.5 * 0.5 * F * E, 0.01 * 0.25 * F * E) << method;
+    EXPECT_NEAR(std::stod(rows[3][6]), 0.5 * 0.25 * F * E, 0.01 * 0.125 * F * E) << method;
+    EXPECT_EQ(rows[4][2], "back");
+    EXPECT_EQ(std::stod(rows[4][4]), 0.0);
+  }
+}
+
+TEST_F(Tool, WhiteFurnaceInsideABox) {
+  const std::string scene = write("furnace.pov", R"(
+box { <0,0,0>, <1,2,1> pigment { rgb 1 } finish { emission 0.25 diffuse 0.8 ambient 0 } }
+)");
+  const std::string tsv = (dir_ / "f.tsv").string();
+  for (const char* solver : {"jacobi", "gauss-seidel", "shooting"}) {
+    const Outcome r = run(scene + " --element-size 0.25 --form-factors analytic --tolerance 1e-7 "
+                      "--solver " + solver + " --report " + tsv);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto rows = report(tsv);
+    ASSERT_EQ(rows.size(), 3u);
+    EXPECT_EQ(rows[2][2], "back");  // the inside
+    for (int c = 4; c < 7; ++c)
+      EXPECT_NEAR(std::stod(rows[2][c]), 0.25 / (1 - 0.8), 0.001 * 0.25 / 0.2) << solver;
+    // Outside, nothing comes back: E alone (shooting's ambient term adds what is left unshot,
+    // ~1e-7 here).
+    EXPECT_NEAR(std::stod(rows[1][4]), 0.25, 1e-6);
+  }
+}
+
+TEST_F(Tool, WritesEachMeshFormat) {
+  const std::string scene = write("squares.pov", kSquares);
+  for (const char* ext : {"ply", "obj", "wrl", "inc"}) {
+    const std::string out = (dir_ / (std::string("s.") + ext)).string();
+    const Outcome r = run(scene + " --element-size 0.5 -o " + out);
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::ifstream in(out);
+    std::string first;
+    std::getline(in, first);
+    EXPECT_FALSE(first.empty()) << ext;
+    EXPECT_FALSE(fs::exists(out + ".tmp"));
+  }
+}
+
+TEST_F(Tool, BadInputWritesNothing) {
+  const std::string out = (dir_ / "out.ply").string();
+  const std::string tsv = (dir_ / "out.tsv").string();
+  const std::string plane = write("plane.pov", "plane { y, 0 pigment { rgb 1 } }\n");
+  Outcome r = run(plane + " -o " + out + " --report " + tsv);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("no finite surface"), std::string::npos) << r.err;
+  const std::string squares = write("squares.pov", kSquares);
+  r = run(squares + " --element-size 0 -o " + out);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("--element-size must be positive"), std::string::npos) << r.err;
+  r = run(squares + " -o " + (dir_ / "out.xyz").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("cannot tell the format"), std::string::npos) << r.err;
+  const std::string broken = write("broken.pov", "sphere { <0,0,0>, 1 pigment { rgb 1 }\n");
+  r = run(broken + " -o " + out);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("broken.pov:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("error"), std::string::npos) << r.err;
+  r = run((dir_ / "missing.pov").string() + " -o " + out);
+  EXPECT_NE(r.status, 0);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(tsv));
+}
+
+}  // namespace
