@@ -15,5 +15,6 @@ add_library(strale_gi STATIC
   display.cpp
   output.cpp
   radiosity.cpp
+  hierarchical.cpp
 )
 target_link_libraries(strale_gi PUBLIC strale_scene strale_math strale_options Threads::Threads)

@@ -20,6 +20,11 @@ std::vector<Rgb> direct_light(const Model& model, const std::vector<scene::Light
                               const Visibility& visibility,
                               const std::function<void(const std::string&)>& warn);
 
+// The same at one point x with unit normal n (lifted off its surface by the caller); `extent`
+// bounds the scene (parallel lights' shadow rays go that far).
+Rgb direct_light_at(const Vec3& x, const Vec3& n, const std::vector<scene::Light>& lights,
+                    const Visibility& visibility, double extent);
+
 // POV-Ray's spotlight factor for the cosine between the spot's axis and the direction to the
 // point: cos^tightness, times the smooth step from falloff to radius (angles in degrees).
 double spot_factor(const scene::Light& light, double cos_axis);

@@ -1,9 +1,11 @@
 #include "gi/radiosity.h"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
 #include "gi/direct_light.h"
+#include "gi/hierarchical.h"
 #include "gi/visibility.h"
 
 namespace strale::gi {
@@ -17,12 +19,35 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 RadiosityResult solve_radiosity(const Model& model, const std::vector<scene::Light>& lights,
                                 const RadiosityOptions& options,
                                 const std::function<void(const std::string&)>& warn) {
+  if (options.solver == SolverKind::Hierarchical) {
+    RadiosityResult r;
+    r.hierarchical = true;
+    const Visibility visibility(model);
+    const Visibility shadows(model, true);
+    double extent = 0;
+    for (const Vec3& v : model.vertices) extent = std::max(extent, length(v));
+    HierarchicalOptions h = options.hierarchical;
+    h.solve = options.solve;
+    h.direct_at = [&](const Vec3& x, const Vec3& n) {
+      return direct_light_at(x, n, lights, shadows, extent);
+    };
+    auto t0 = std::chrono::steady_clock::now();
+    HierarchicalResult hr = solve_hierarchical(model, visibility, h);
+    r.solve_seconds = seconds_since(t0);
+    r.solution = std::move(hr.solution);
+    r.leaves = std::move(hr.leaves);
+    r.links = hr.links;
+    r.nodes = hr.nodes;
+    r.bytes = hr.bytes;
+    r.balance.emitted = hr.emitted;
+    r.balance.absorbed = hr.absorbed;
+    r.balance.escaped = hr.emitted - hr.absorbed;
+    return r;
+  }
   if (model.size() > options.max_dense_elements)
     throw std::runtime_error(std::to_string(model.size()) + " elements are more than the " +
                              std::to_string(options.max_dense_elements) +
                              " the matrix solvers take: give a larger element size");
-  if (options.solver == SolverKind::Hierarchical)
-    throw std::runtime_error("the hierarchical solver is not written yet");
   RadiosityResult r;
   const Visibility visibility(model);
   r.direct = direct_light(model, lights, Visibility(model, true), warn);

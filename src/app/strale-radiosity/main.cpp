@@ -62,7 +62,9 @@ int run(const app::RadiosityCommand& cmd) {
     for (const math::Vec3& v : gi::mesh_scene(scene, coarse).vertices) b.extend(v);
     size = max_component(b.size()) / 16;
   }
-  mopt.element_size = size;
+  const bool hierarchical = cmd.solver == gi::SolverKind::Hierarchical;
+  // The hierarchical solver starts from patches and cuts them down to the element size.
+  mopt.element_size = hierarchical ? size * cmd.patch_factor : size;
   const gi::Model model = gi::mesh_scene(scene, mopt);
 
   gi::RadiosityOptions ropt;
@@ -76,12 +78,21 @@ int run(const app::RadiosityCommand& cmd) {
                               : cmd.solver == gi::SolverKind::Shooting
                                   ? int(std::min<std::size_t>(100 * model.size(), 1u << 30))
                                   : 1000;
+  ropt.hierarchical.min_area = size * size;
+  ropt.hierarchical.bf_epsilon = cmd.bf_epsilon;
   const gi::RadiosityResult r = gi::solve_radiosity(model, scene.lights, ropt, warn);
+  const gi::Model& shown = r.hierarchical ? r.leaves : model;
 
-  std::printf("elements\t%zu\n", model.size());
+  std::printf("elements\t%zu\n", shown.size());
   std::printf("element size\t%g\n", size);
   std::printf("solver\t%s\n", gi::solver_name(cmd.solver));
-  std::printf("links\t%s\n", "-");
+  if (r.hierarchical) {
+    std::printf("patches\t%zu\n", model.size());
+    std::printf("links\t%zu\n", r.links);
+    std::printf("memory\t%.1f MB\n", r.bytes / 1e6);
+  } else {
+    std::printf("links\t-\n");
+  }
   std::printf("iterations\t%d\n", r.solution.iterations);
   std::printf("final residual\t%.6g\n",
               r.solution.residual.empty() ? 0.0 : r.solution.residual.back());
@@ -93,13 +104,13 @@ int run(const app::RadiosityCommand& cmd) {
   if (!cmd.output.empty()) {
     double extent = 0;
     math::BBox b;
-    for (const math::Vec3& v : model.vertices) b.extend(v);
+    for (const math::Vec3& v : shown.vertices) b.extend(v);
     extent = length(b.size());
-    gi::write_mesh(cmd.output, format, model, gi::vertex_values(model, r.solution.radiosity),
+    gi::write_mesh(cmd.output, format, shown, gi::vertex_values(shown, r.solution.radiosity),
                    1e-5 * extent);
   }
   if (!cmd.report.empty())
-    gi::write_report(cmd.report, model, gi::surface_means(model, r.solution.radiosity));
+    gi::write_report(cmd.report, shown, gi::surface_means(shown, r.solution.radiosity));
   return 0;
 }
 

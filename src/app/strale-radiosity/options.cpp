@@ -22,6 +22,7 @@ std::string radiosity_usage() {
          "         [--solver jacobi|gauss-seidel|shooting|hierarchical]\n"
          "         [--form-factors analytic|hemicube|raycast] [--hemicube-resolution N]\n"
          "         [--tolerance T] [--iterations N] [--threads N] [-o OUT] [--report FILE.tsv]\n"
+         "         [--patch-factor K] [--bf-epsilon E]   (hierarchical)\n"
          "OUT by extension: .ply, .obj, .wrl (VRML 97), .inc (POV-Ray mesh2 include)\n";
 }
 
@@ -62,6 +63,12 @@ RadiosityCommand parse_radiosity_command(const std::vector<std::string>& args) {
       if (!(n >= 8) || n != std::floor(n) || n > 8192)
         throw CommandError("error: --hemicube-resolution wants a whole number from 8 to 8192");
       c.hemicube_resolution = int(n);
+    } else if (a == "--patch-factor") {
+      c.patch_factor = number(a, value());
+      if (!(c.patch_factor >= 1)) throw CommandError("error: --patch-factor must be at least 1");
+    } else if (a == "--bf-epsilon") {
+      c.bf_epsilon = number(a, value());
+      if (!(c.bf_epsilon > 0)) throw CommandError("error: --bf-epsilon must be positive");
     } else if (a == "--threads") {
       const double n = number(a, value());
       if (!(n >= 1) || n != std::floor(n) || n > 1024)
