@@ -186,8 +186,19 @@ class Hierarchy {
     }
   }
 
+  // The link's factor: the contour integral averaged over the receiver by Radon's 7-point rule
+  // (the centre alone loses energy between close pieces).
+  double link_factor(Index p, Index q) const {
+    std::array<QuadraturePoint, 7 * Poly::kMax> pts;
+    const int count = quadrature(nodes_[p].poly, true, pts);
+    double sum = 0;
+    for (int k = 0; k < count; ++k)
+      sum += pts[k].w * point_to_polygon(pts[k].x, nodes_[p].normal, nodes_[q].poly);
+    return sum / nodes_[p].area;
+  }
+
   void link(Index p, Index q) {
-    const double f = estimate(p, q);
+    const double f = link_factor(p, q);
     if (f <= 0) return;
     // Visibility: rays between stratified points of the two pieces.
     const Node &np = nodes_[p], &nq = nodes_[q];

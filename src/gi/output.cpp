@@ -129,6 +129,28 @@ void write_mesh(const std::string& path, MeshFormat format, const Model& model,
   });
 }
 
+void write_residuals(const std::string& path, const std::vector<double>& residuals) {
+  write_file(path, [&](std::ofstream& f) {
+    f << "iteration\tresidual\n";
+    for (std::size_t k = 0; k < residuals.size(); ++k) f << k + 1 << '\t' << residuals[k] << '\n';
+  });
+}
+
+Model unwelded(const Model& model) {
+  Model out;
+  out.surfaces = model.surfaces;
+  for (const Element& e : model.elements) {
+    Element copy = e;
+    copy.first = Index(out.corners.size());
+    for (Index k = 0; k < e.count; ++k) {
+      out.corners.push_back(Index(out.vertices.size()));
+      out.vertices.push_back(model.vertices[model.corners[e.first + k]]);
+    }
+    out.elements.push_back(copy);
+  }
+  return out;
+}
+
 void write_report(const std::string& path, const Model& model,
                   const std::vector<SurfaceMean>& means) {
   write_file(path, [&](std::ofstream& f) {

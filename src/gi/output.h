@@ -22,6 +22,12 @@ bool format_from_path(const std::string& path, MeshFormat& out);
 void write_mesh(const std::string& path, MeshFormat format, const Model& model,
                 const std::vector<Rgb>& vertex_colours, double offset);
 
+// The residual of each iteration: header `iteration	residual`, then one row per iteration.
+void write_residuals(const std::string& path, const std::vector<double>& residuals);
+
+// Every element with corners of its own, so mesh output shows one colour per element.
+Model unwelded(const Model& model);
+
 // The report: header `object	source	side	area	r	g	b`, one row per surface in order.
 void write_report(const std::string& path, const Model& model,
                   const std::vector<SurfaceMean>& means);

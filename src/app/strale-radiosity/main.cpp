@@ -106,11 +106,18 @@ int run(const app::RadiosityCommand& cmd) {
     math::BBox b;
     for (const math::Vec3& v : shown.vertices) b.extend(v);
     extent = length(b.size());
-    gi::write_mesh(cmd.output, format, shown, gi::vertex_values(shown, r.solution.radiosity),
-                   1e-5 * extent);
+    if (cmd.flat) {
+      const gi::Model flat = gi::unwelded(shown);
+      gi::write_mesh(cmd.output, format, flat, gi::vertex_values(flat, r.solution.radiosity),
+                     1e-5 * extent);
+    } else {
+      gi::write_mesh(cmd.output, format, shown, gi::vertex_values(shown, r.solution.radiosity),
+                     1e-5 * extent);
+    }
   }
   if (!cmd.report.empty())
     gi::write_report(cmd.report, shown, gi::surface_means(shown, r.solution.radiosity));
+  if (!cmd.residuals.empty()) gi::write_residuals(cmd.residuals, r.solution.residual);
   return 0;
 }
 

@@ -23,6 +23,7 @@ std::string radiosity_usage() {
          "         [--form-factors analytic|hemicube|raycast] [--hemicube-resolution N]\n"
          "         [--tolerance T] [--iterations N] [--threads N] [-o OUT] [--report FILE.tsv]\n"
          "         [--patch-factor K] [--bf-epsilon E]   (hierarchical)\n"
+         "         [--residuals FILE.tsv] [--flat]\n"
          "OUT by extension: .ply, .obj, .wrl (VRML 97), .inc (POV-Ray mesh2 include)\n";
 }
 
@@ -78,6 +79,10 @@ RadiosityCommand parse_radiosity_command(const std::vector<std::string>& args) {
       c.output = value();
     } else if (a == "--report") {
       c.report = value();
+    } else if (a == "--residuals") {
+      c.residuals = value();
+    } else if (a == "--flat") {
+      c.flat = true;
     } else if (!a.empty() && a[0] == '-' && a.size() > 1) {
       throw CommandError("error: unknown option '" + a + "'");
     } else if (c.scene.empty()) {

@@ -24,6 +24,8 @@ struct RadiosityCommand {
   double bf_epsilon = 1e-3;   // hierarchical: BF refinement threshold (x the largest emission)
   int threads = 0;  // 0: all cores
   std::string output, report;
+  std::string residuals;  // iteration<TAB>residual per line
+  bool flat = false;      // mesh output: one colour per element (shows the elements)
   bool help = false;
 };
 
