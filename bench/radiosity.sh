@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# Classical radiosity figures: the four solvers on POV-Ray's radiosity/cornell.pov (residual per
+# iteration as docs/figures/radiosity/residuals.svg, timings and energy balance printed), the
+# element mesh and the Gouraud result rendered by POV-Ray 3.7 from the .inc the tool writes, and
+# the hierarchical solver's scale on bench/scenes/radiosity_room.pov (elements, links, memory,
+# wall time). Usage: bench/radiosity.sh [cornell element size] [room element sizes...]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+tool=build/src/app/strale-radiosity/strale-radiosity
+[ -x "$tool" ] || { echo "build strale-radiosity first" >&2; exit 1; }
+size=${1:-8}
+shift || true
+room_sizes=("$@")
+[ ${#room_sizes[@]} -gt 0 ] || room_sizes=(0.1 0.05)
+cornell=/usr/share/doc/povray/examples/radiosity/cornell.pov
+figs=docs/figures/radiosity
+mkdir -p "$figs"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+now() { date +%s.%N; }
+
+summary() { grep -E '^(elements|patches|links|memory|iterations|final residual|emitted power|absorbed power|escaped power|form factors|solve)' | tr '\t' ' ' | paste -sd ';' -; }
+
+for solver in jacobi gauss-seidel shooting; do
+  t0=$(now)
+  "$tool" "$cornell" --element-size "$size" --solver "$solver" --tolerance 1e-6 --threads 2 \
+    --residuals "$tmp/$solver.tsv" 2>/dev/null | summary
+  echo "  $solver: $(awk "BEGIN { printf \"%.2f\", $(now) - $t0 }") s wall"
+done
+t0=$(now)
+"$tool" "$cornell" --element-size "$(awk "BEGIN { print $size / 4 }")" --solver hierarchical \
+  --tolerance 1e-6 --residuals "$tmp/hierarchical.tsv" -o "$tmp/hier.inc" 2>/dev/null | summary
+echo "  hierarchical: $(awk "BEGIN { printf \"%.2f\", $(now) - $t0 }") s wall"
+n=$("$tool" "$cornell" --element-size "$size" --iterations 1 2>/dev/null | awk -F'\t' '$1 == "elements" { print $2 }')
+python3 bench/radiosity_plot.py "$figs/residuals.svg" jacobi="$tmp/jacobi.tsv" \
+  gauss-seidel="$tmp/gauss-seidel.tsv" shooting="$tmp/shooting.tsv:$n" \
+  hierarchical="$tmp/hierarchical.tsv"
+echo "wrote $figs/residuals.svg"
+
+# The element mesh (one colour per element) and the Gouraud solution, seen by POV-Ray 3.7.
+"$tool" "$cornell" --element-size "$size" -o "$tmp/gouraud.inc" >/dev/null 2>&1
+"$tool" "$cornell" --element-size "$size" --flat -o "$tmp/flat.inc" >/dev/null 2>&1
+for kind in gouraud flat hier; do
+  cat > "$tmp/view_$kind.pov" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { location <27.8, 27.3, -80.0> direction <0, 0, 1> up <0, 1, 0> right <-1, 0, 0> angle 39.5 }
+#include "$tmp/$kind.inc"
+object { StraleRadiosity }
+POV
+  povray +I"$tmp/view_$kind.pov" +O"$figs/cornell-$kind.png" +W320 +H320 +A0.1 -D \
+    File_Gamma=sRGB >/dev/null 2>&1
+done
+echo "wrote $figs/cornell-gouraud.png, cornell-flat.png, cornell-hier.png"
+
+for s in "${room_sizes[@]}"; do
+  t0=$(now)
+  "$tool" bench/scenes/radiosity_room.pov --element-size "$s" --solver hierarchical --threads 2 \
+    2>/dev/null | summary
+  echo "  room, element size $s: $(awk "BEGIN { printf \"%.2f\", $(now) - $t0 }") s wall"
+done
