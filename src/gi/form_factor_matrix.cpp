@@ -69,22 +69,31 @@ double analytic_coupling(const Model& model, Index i, Index j) {
   const Element& ej = model.elements[j];
   const bool i_small = ei.area <= ej.area;
   const Index s = i_small ? i : j, t = i_small ? j : i;
-  const double size = std::sqrt(std::max(ei.area, ej.area));
-  const double d = length(ei.center - ej.center);
   const Element& es = model.elements[s];
-  // Far apart the integrand is smooth: the centre alone (error ~ (size / d)^2), or the edge
+  const Poly ps = model.polygon(s), pt = model.polygon(t);
+  // The gap between the two bounding spheres against the source's size decides the rule: the
+  // integrand varies on the scale of that gap.
+  auto radius = [](const Poly& p, const Vec3& c) {
+    double r = 0;
+    for (int k = 0; k < p.n; ++k) r = std::max(r, length(p[k] - c));
+    return r;
+  };
+  const double rs = radius(ps, es.center);
+  const double gap = std::max(0.0, length(ei.center - ej.center) - rs -
+                                       radius(pt, model.elements[t].center));
+  const double size = 2 * rs;
+  // Far apart the integrand is smooth: the centre alone (error ~ (size / gap)^2), or the edge
   // midpoints of the fan triangles (exact for quadratics).
-  if (d > 24 * size) return es.area * point_to_polygon(es.center, es.normal, model.polygon(t));
-  if (d > 6 * size) {
+  if (gap > 16 * size) return es.area * point_to_polygon(es.center, es.normal, pt);
+  if (gap > 3 * size) {
     std::array<QuadraturePoint, 7 * Poly::kMax> q;
-    const Poly target = model.polygon(t);
-    const int count = quadrature(model.polygon(s), false, q);
+    const int count = quadrature(ps, false, q);
     double sum = 0;
-    for (int k = 0; k < count; ++k) sum += q[k].w * point_to_polygon(q[k].x, es.normal, target);
+    for (int k = 0; k < count; ++k) sum += q[k].w * point_to_polygon(q[k].x, es.normal, pt);
     return sum;
   }
-  const int levels = d > 4 * size ? 0 : d > 2 * size ? 1 : 3;
-  return es.area * polygon_to_polygon(model.polygon(s), model.polygon(t), levels);
+  const int levels = gap > size ? 0 : gap > 0.3 * size ? 1 : gap > 0.1 * size ? 2 : 3;
+  return es.area * polygon_to_polygon(ps, pt, levels);
 }
 
 double visible_fraction(const Model& model, const Visibility& vis, Index i, Index j, int rays) {
@@ -101,12 +110,9 @@ double visible_fraction(const Model& model, const Visibility& vis, Index i, Inde
     const Vec3 b = sample_point(pj, (k * 7 + 3) % rays, rays, seed_j) + ej.normal * lift;
     return vis.visible(a, b);
   };
-  // A first quarter of the rays; when they agree the pair is taken as wholly (in)visible, the
-  // common case, else all rays are cast.
-  const int first = std::max(1, std::min(rays, 4));
-  for (int k = 0; k < first; ++k) seen += ray(k);
-  if (seen == 0 || seen == first) return double(seen) / first;
-  for (int k = first; k < rays; ++k) seen += ray(k);
+  // Every ray, always: stopping early when a first few agree biases partly hidden pairs to 0 or 1
+  // and broke the energy balance of a closed room by 1%.
+  for (int k = 0; k < rays; ++k) seen += ray(k);
   return double(seen) / rays;
 }
 

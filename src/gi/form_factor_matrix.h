@@ -18,7 +18,7 @@ bool parse_form_factor_method(const std::string& name, FormFactorMethod& out);
 struct FormFactorOptions {
   FormFactorMethod method = FormFactorMethod::Raycast;
   int hemicube_resolution = 128;
-  int visibility_rays = 16;  // raycast: segments per pair (4 first; all when those disagree)
+  int visibility_rays = 16;  // raycast: segments per pair
   int threads = 1;
 };
 

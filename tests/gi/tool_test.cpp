@@ -16,7 +16,14 @@ namespace fs = std::filesystem;
 struct Outcome {
   int status;
   std::string err;
+  std::string out;
 };
+
+// The number after "name<TAB>" in the tool's summary.
+double printed(const std::string& out, const std::string& name) {
+  const auto at = out.find(name + "\t");
+  return at == std::string::npos ? -1 : std::stod(out.substr(at + name.size() + 1));
+}
 
 class Tool : public ::testing::Test {
  protected:
@@ -40,10 +47,11 @@ class Tool : public ::testing::Test {
     const std::string cmd = std::string(STRALE_RADIOSITY_TOOL) + " " + args + " > " +
                             (dir_ / "stdout.txt").string() + " 2> " + err;
     const int rc = std::system(cmd.c_str());
-    std::ifstream in(err);
-    std::stringstream ss;
+    std::ifstream in(err), out(dir_ / "stdout.txt");
+    std::stringstream ss, so;
     ss << in.rdbuf();
-    return {WEXITSTATUS(rc), ss.str()};
+    so << out.rdbuf();
+    return {WEXITSTATUS(rc), ss.str(), so.str()};
   }
   // Rows of the report, split at tabs.
   std::vector<std::vector<std::string>> report(const std::string& path) {
@@ -112,6 +120,21 @@ box { <0,0,0>, <1,2,1> pigment { rgb 1 } finish { emission 0.25 diffuse 0.8 ambi
     // ~1e-7 here).
     EXPECT_NEAR(std::stod(rows[1][4]), 0.25, 1e-6);
   }
+}
+
+TEST_F(Tool, ClosedRoomAbsorbsWhatItEmits) {
+  // A room seen from inside with a two-sided lamp under its ceiling: nothing escapes, so the
+  // absorbed power equals the emitted (ray-cast form factors, 16 rays a pair).
+  const std::string scene = write("room.pov", R"(
+box { <0, 0, 0>, <55, 55, 55> pigment { rgb <1, 0.8, 0.6> } finish { diffuse 0.75 ambient 0 } }
+polygon { 5, <21, 54, 22>, <34, 54, 22>, <34, 54, 33>, <21, 54, 33>, <21, 54, 22>
+  pigment { rgb 1 } finish { emission 5 diffuse 0 ambient 0 } }
+)");
+  const Outcome r = run(scene + " --element-size 8 --tolerance 1e-7 --threads 2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const double emitted = printed(r.out, "emitted power");
+  EXPECT_NEAR(emitted, 2 * 13 * 11 * 5 * 3, 1e-6);  // both sides of the lamp, three channels
+  EXPECT_NEAR(printed(r.out, "absorbed power"), emitted, 1e-3 * emitted) << r.out;
 }
 
 TEST_F(Tool, WritesEachMeshFormat) {
