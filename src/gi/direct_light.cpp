@@ -9,7 +9,8 @@ double spot_factor(const scene::Light& light, double cos_axis) {
   if (cos_axis <= 0) return 0;
   double f = light.tightness > 0 ? std::pow(cos_axis, light.tightness) : 1.0;
   const double deg = std::numbers::pi / 180;
-  const double cos_radius = std::cos(light.radius * deg), cos_falloff = std::cos(light.falloff * deg);
+  const double cos_radius = std::cos(light.radius * deg),
+               cos_falloff = std::cos(light.falloff * deg);
   // POV-Ray keeps the smooth edge only for a positive radius cosine.
   if (cos_radius > 0) {
     if (cos_axis < cos_falloff) return 0;

@@ -10,10 +10,14 @@
 namespace strale::gi {
 
 bool parse_form_factor_method(const std::string& name, FormFactorMethod& out) {
-  if (name == "analytic") out = FormFactorMethod::Analytic;
-  else if (name == "hemicube") out = FormFactorMethod::Hemicube;
-  else if (name == "raycast") out = FormFactorMethod::Raycast;
-  else return false;
+  if (name == "analytic")
+    out = FormFactorMethod::Analytic;
+  else if (name == "hemicube")
+    out = FormFactorMethod::Hemicube;
+  else if (name == "raycast")
+    out = FormFactorMethod::Raycast;
+  else
+    return false;
   return true;
 }
 
@@ -79,8 +83,8 @@ double analytic_coupling(const Model& model, Index i, Index j) {
     return r;
   };
   const double rs = radius(ps, es.center);
-  const double gap = std::max(0.0, length(ei.center - ej.center) - rs -
-                                       radius(pt, model.elements[t].center));
+  const double gap =
+      std::max(0.0, length(ei.center - ej.center) - rs - radius(pt, model.elements[t].center));
   const double size = 2 * rs;
   // Far apart the integrand is smooth: the centre alone (error ~ (size / gap)^2), or the edge
   // midpoints of the fan triangles (exact for quadratics).

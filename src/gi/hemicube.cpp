@@ -22,10 +22,8 @@ struct FaceAxes {
   Vec3 u, v, w;
 };
 constexpr FaceAxes kFaces[5] = {
-    {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}},
-    {{0, 1, 0}, {0, 0, 1}, {1, 0, 0}},
-    {{0, 1, 0}, {0, 0, 1}, {-1, 0, 0}},
-    {{1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
+    {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}},  {{0, 1, 0}, {0, 0, 1}, {1, 0, 0}},
+    {{0, 1, 0}, {0, 0, 1}, {-1, 0, 0}}, {{1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
     {{1, 0, 0}, {0, 0, 1}, {0, -1, 0}},
 };
 
@@ -92,9 +90,9 @@ double Hemicube::row(const Model& model, const Vec3& at, const Vec3& n, long sel
       Poly q;
       for (int k = 0; k < lp.n; ++k) q.push({dot(ax.u, lp[k]), dot(ax.v, lp[k]), dot(ax.w, lp[k])});
       q = clip_above(q, {0, 0, 1e-12}, {0, 0, 1});
-      q = clip_above(q, {}, {-1, 0, 1});  // u <= w
-      q = clip_above(q, {}, {1, 0, 1});   // -u <= w
-      q = clip_above(q, {}, {0, -1, 1});  // v <= w
+      q = clip_above(q, {}, {-1, 0, 1});             // u <= w
+      q = clip_above(q, {}, {1, 0, 1});              // -u <= w
+      q = clip_above(q, {}, {0, -1, 1});             // v <= w
       if (f == 0) q = clip_above(q, {}, {0, 1, 1});  // -v <= w (sides: v >= 0 already)
       if (q.n < 3) continue;
       // The plane of the polygon in face coordinates gives each pixel ray's depth exactly.

@@ -23,13 +23,15 @@ struct Node {
   Rgb own, direct;            // the surface's E, the incident direct light
   Rgb emission, reflectance;  // E + rho x direct, and rho
   Rgb b, gathered, irradiance;
-  Rgb leaf_irradiance;        // leaves: all gathered irradiance, down the tree
+  Rgb leaf_irradiance;  // leaves: all gathered irradiance, down the tree
   Index patch = 0;
   Index first_child = 0, children = 0;
   std::vector<Link> links;
 };
 
-double max3(const Rgb& c) { return std::max({c.x, c.y, c.z}); }
+double max3(const Rgb& c) {
+  return std::max({c.x, c.y, c.z});
+}
 
 class Hierarchy {
  public:
@@ -66,8 +68,7 @@ class Hierarchy {
     bool any = false;
     for (Index p = 0; p < nodes_.size(); ++p) {
       std::vector<Link> keep, cut;
-      for (const Link& l : nodes_[p].links)
-        (needs_cut(p, l.from) ? cut : keep).push_back(l);
+      for (const Link& l : nodes_[p].links) (needs_cut(p, l.from) ? cut : keep).push_back(l);
       if (cut.empty()) continue;
       any = true;
       nodes_[p].links = std::move(keep);
@@ -106,7 +107,8 @@ class Hierarchy {
     // Leaves of one surface share welded corners, as the meshing gives them.
     std::vector<std::vector<Index>> by_surface(model_.surfaces.size());
     for (Index n = 0; n < nodes_.size(); ++n)
-      if (nodes_[n].children == 0) by_surface[model_.elements[nodes_[n].patch].surface].push_back(n);
+      if (nodes_[n].children == 0)
+        by_surface[model_.elements[nodes_[n].patch].surface].push_back(n);
     double extent = 0;
     for (const Vec3& v : model_.vertices) extent = std::max(extent, length(v));
     for (Index s = 0; s < by_surface.size(); ++s) {
@@ -149,7 +151,8 @@ class Hierarchy {
 
  private:
   void shoot(Node& n) const {
-    if (opt_.direct_at) n.direct = opt_.direct_at(n.center + n.normal * (1e-7 * (1 + std::sqrt(n.area))), n.normal);
+    if (opt_.direct_at)
+      n.direct = opt_.direct_at(n.center + n.normal * (1e-7 * (1 + std::sqrt(n.area))), n.normal);
     n.emission = n.own + n.reflectance * n.direct;
   }
 
@@ -222,7 +225,8 @@ class Hierarchy {
     if (poly.n == 3) {
       const Vec3 ab = (poly[0] + poly[1]) * 0.5, bc = (poly[1] + poly[2]) * 0.5,
                  ca = (poly[2] + poly[0]) * 0.5;
-      parts = {Poly{poly[0], ab, ca}, Poly{ab, poly[1], bc}, Poly{ca, bc, poly[2]}, Poly{ab, bc, ca}};
+      parts = {Poly{poly[0], ab, ca}, Poly{ab, poly[1], bc}, Poly{ca, bc, poly[2]},
+               Poly{ab, bc, ca}};
     } else if (poly.n == 4) {
       const Vec3 c = (poly[0] + poly[1] + poly[2] + poly[3]) * 0.25;
       Vec3 m[4];
@@ -262,8 +266,8 @@ class Hierarchy {
     if (node.children == 0) {
       node.leaf_irradiance = h_here;
       b = node.emission + here;
-      change += node.area * (std::fabs(b.x - node.b.x) + std::fabs(b.y - node.b.y) +
-                             std::fabs(b.z - node.b.z));
+      change += node.area *
+                (std::fabs(b.x - node.b.x) + std::fabs(b.y - node.b.y) + std::fabs(b.z - node.b.z));
     } else {
       const Index first = node.first_child, count = node.children;
       const double a = node.area;

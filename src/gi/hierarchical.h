@@ -20,17 +20,17 @@
 namespace strale::gi {
 
 struct HierarchicalOptions {
-  double min_area = 0.01;     // pieces this small are not cut further
-  double bf_epsilon = 1e-3;   // link when rho F B is below this times the largest emission
-  int visibility_rays = 4;    // per link
-  int refinements = 4;        // rounds of refine-then-solve
-  SolveOptions solve;         // per round: gather/push-pull sweeps until the residual is small
+  double min_area = 0.01;    // pieces this small are not cut further
+  double bf_epsilon = 1e-3;  // link when rho F B is below this times the largest emission
+  int visibility_rays = 4;   // per link
+  int refinements = 4;       // rounds of refine-then-solve
+  SolveOptions solve;        // per round: gather/push-pull sweeps until the residual is small
   // The incident direct light at a piece's centre (point, unit normal); unset: none.
   std::function<Rgb(const Vec3&, const Vec3&)> direct_at;
 };
 
 struct HierarchicalResult {
-  Model leaves;  // the finest pieces as elements (surfaces as in the input), for display
+  Model leaves;       // the finest pieces as elements (surfaces as in the input), for display
   Solution solution;  // radiosity per leaf; residual per sweep over all rounds
   std::size_t links = 0, nodes = 0;
   std::size_t bytes = 0;  // memory held by the trees and links

@@ -59,8 +59,9 @@ SurfaceMaterial surface_material(const scene::Texture* texture,
   static const scene::Finish kDefault;
   const scene::Finish& f = t && t->finish ? *t->finish : kDefault;
   if (approximated && warn && texture)
-    warn(texture->where.str() + ": warning: radiosity uses one colour per surface: this patterned "
-                                "or layered texture gives the mean of its colours");
+    warn(texture->where.str() +
+         ": warning: radiosity uses one colour per surface: this patterned "
+         "or layered texture gives the mean of its colours");
   SurfaceMaterial m;
   Rgb emits{f.emission.r, f.emission.g, f.emission.b};
   if (ambient_light) emits += Rgb{f.ambient.r, f.ambient.g, f.ambient.b} * *ambient_light;

@@ -101,22 +101,25 @@ class Mesher {
   }
   void shape(const scene::Triangle& tr, const Transform& w, const scene::Texture* t,
              const scene::Texture* it, int i) {
-    simple([&](Piece& p) {
-      return triangle_piece(w.point(tr.a), w.point(tr.b), w.point(tr.c), opt_.element_size, p);
-    }, t, it, i);
+    simple(
+        [&](Piece& p) {
+          return triangle_piece(w.point(tr.a), w.point(tr.b), w.point(tr.c), opt_.element_size, p);
+        },
+        t, it, i);
   }
   void shape(const scene::SmoothTriangle& tr, const Transform& w, const scene::Texture* t,
              const scene::Texture* it, int i) {
     // Radiosity is flat per element: the interpolated normals only change shading.
-    simple([&](Piece& p) {
-      return triangle_piece(w.point(tr.a), w.point(tr.b), w.point(tr.c), opt_.element_size, p);
-    }, t, it, i);
+    simple(
+        [&](Piece& p) {
+          return triangle_piece(w.point(tr.a), w.point(tr.b), w.point(tr.c), opt_.element_size, p);
+        },
+        t, it, i);
   }
   void shape(const scene::Polygon& poly, const Transform& w, const scene::Texture* t,
              const scene::Texture* it, int i) {
     bool holes = false;
-    simple([&](Piece& p) { return polygon_piece(poly, w, opt_.element_size, p, holes); }, t, it,
-           i);
+    simple([&](Piece& p) { return polygon_piece(poly, w, opt_.element_size, p, holes); }, t, it, i);
     if (holes) skipped("a polygon's holes and further loops");
   }
   void shape(const scene::Mesh& m, const Transform& w, const scene::Texture* t,
@@ -125,7 +128,8 @@ class Mesher {
       skipped("a mesh read from a file");
       return;
     }
-    if (!m.textures.empty()) skipped("mesh2's per-triangle textures (the object's texture is used)");
+    if (!m.textures.empty())
+      skipped("mesh2's per-triangle textures (the object's texture is used)");
     Piece p;
     for (const auto& f : m.faces) {
       const int n = int(m.vertices.size());
@@ -151,8 +155,9 @@ class Mesher {
       return;
     }
     if (c.kind == scene::CsgKind::Merge)
-      warn_once(where_->str() + ": warning: radiosity meshes a merge as a union (the surfaces "
-                                "inside it are kept)");
+      warn_once(where_->str() +
+                ": warning: radiosity meshes a merge as a union (the surfaces "
+                "inside it are kept)");
     const scene::SourceLocation* here = where_;
     for (const auto& child : c.children)
       if (child) object(*child, w, t, it, i);
@@ -197,15 +202,17 @@ Model mesh_scene(const scene::Scene& scene, const MeshingOptions& options) {
   for (const Pending& p : mesher.pending)
     for (const Vec3& v : p.piece.vertices) bounds.extend(v);
   if (bounds.empty())
-    throw MeshingError("the scene has no finite surface to mesh (radiosity needs at least one "
-                       "sphere, box, triangle, mesh or other bounded shape)");
+    throw MeshingError(
+        "the scene has no finite surface to mesh (radiosity needs at least one "
+        "sphere, box, triangle, mesh or other bounded shape)");
   for (Pending& p : mesher.pending) {
     if (!p.plane) continue;
     if (!plane_piece(*p.plane, p.plane_transform, bounds.lo, bounds.hi, options.element_size,
                      p.piece) &&
         options.warn)
-      options.warn("warning: a plane misses the bounds of the scene's finite objects: it is "
-                   "left out");
+      options.warn(
+          "warning: a plane misses the bounds of the scene's finite objects: it is "
+          "left out");
   }
   const double tolerance = 1e-9 * std::max(1.0, length(bounds.size()));
   // Surfaces' elements in object order, front then back, each side with its own corners.
@@ -223,8 +230,7 @@ Model mesh_scene(const scene::Scene& scene, const MeshingOptions& options) {
         for (const auto& f : p.piece.faces) {
           Index ids[Poly::kMax];
           const int n = int(std::min<std::size_t>(f.size(), Poly::kMax));
-          for (int c = 0; c < n; ++c)
-            ids[c] = base + f[side == Side::Front ? c : n - 1 - c];
+          for (int c = 0; c < n; ++c) ids[c] = base + f[side == Side::Front ? c : n - 1 - c];
           if (model.add_element(ids, n, m.emission, m.reflectance, surface, side == Side::Front))
             model.elements.back().casts_shadows = !p.no_shadow;
         }

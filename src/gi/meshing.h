@@ -14,7 +14,7 @@
 namespace strale::gi {
 
 struct MeshingOptions {
-  double element_size = 1;  // target edge length, world units
+  double element_size = 1;                       // target edge length, world units
   std::function<void(const std::string&)> warn;  // one "file:line:column: warning: ..." per call
   // Finish ambient x this emits too (see surface_material); unset: only finish emission emits.
   std::optional<Rgb> ambient_light;

@@ -15,11 +15,13 @@ using Rgb = math::Vec3;  // r, g, b in x, y, z: linear, in the units of pigment 
 using Index = std::uint32_t;
 
 enum class Side : std::uint8_t { Front, Back };
-inline const char* side_name(Side s) { return s == Side::Front ? "front" : "back"; }
+inline const char* side_name(Side s) {
+  return s == Side::Front ? "front" : "back";
+}
 
 // One side of one top-level object (front along the surface normal, outside for solids).
 struct Surface {
-  int object = 0;      // 1-based, in scene order
+  int object = 0;  // 1-based, in scene order
   Side side = Side::Front;
   std::string source;  // file:line of the object
 };
@@ -55,8 +57,8 @@ struct Model {
   // Returns false (and adds nothing) for a degenerate polygon.
   bool add_element(std::initializer_list<Index> corner_ids, const Rgb& emission,
                    const Rgb& reflectance, Index surface, bool occludes);
-  bool add_element(const Index* corner_ids, int count, const Rgb& emission,
-                   const Rgb& reflectance, Index surface, bool occludes);
+  bool add_element(const Index* corner_ids, int count, const Rgb& emission, const Rgb& reflectance,
+                   Index surface, bool occludes);
 };
 
 }  // namespace strale::gi

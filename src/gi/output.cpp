@@ -10,12 +10,18 @@ namespace strale::gi {
 
 bool format_from_path(const std::string& path, MeshFormat& out) {
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (ext == ".ply") out = MeshFormat::Ply;
-  else if (ext == ".obj") out = MeshFormat::Obj;
-  else if (ext == ".wrl") out = MeshFormat::Vrml;
-  else if (ext == ".inc") out = MeshFormat::PovInclude;
-  else return false;
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  if (ext == ".ply")
+    out = MeshFormat::Ply;
+  else if (ext == ".obj")
+    out = MeshFormat::Obj;
+  else if (ext == ".wrl")
+    out = MeshFormat::Vrml;
+  else if (ext == ".inc")
+    out = MeshFormat::PovInclude;
+  else
+    return false;
   return true;
 }
 
@@ -60,12 +66,14 @@ std::vector<std::array<Index, 3>> triangles(const Model& model) {
   std::vector<std::array<Index, 3>> t;
   for (const Element& e : model.elements)
     for (Index k = 1; k + 1 < e.count; ++k)
-      t.push_back({model.corners[e.first], model.corners[e.first + k],
-                   model.corners[e.first + k + 1]});
+      t.push_back(
+          {model.corners[e.first], model.corners[e.first + k], model.corners[e.first + k + 1]});
   return t;
 }
 
-double clamp01(double x) { return std::clamp(x, 0.0, 1.0); }
+double clamp01(double x) {
+  return std::clamp(x, 0.0, 1.0);
+}
 
 }  // namespace
 
@@ -93,7 +101,8 @@ void write_mesh(const std::string& path, MeshFormat format, const Model& model,
         for (std::size_t v = 0; v < p.size(); ++v)
           f << "v " << p[v].x << ' ' << p[v].y << ' ' << p[v].z << ' ' << c[v].x << ' ' << c[v].y
             << ' ' << c[v].z << '\n';
-        for (const auto& t : tris) f << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
+        for (const auto& t : tris)
+          f << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
         break;
       case MeshFormat::Vrml:
         f << "#VRML V2.0 utf8\n# Strale radiosity (colours clamped to 0..1)\n"
@@ -105,7 +114,8 @@ void write_mesh(const std::string& path, MeshFormat format, const Model& model,
         for (const Rgb& q : c)
           f << "      " << clamp01(q.x) << ' ' << clamp01(q.y) << ' ' << clamp01(q.z) << ",\n";
         f << "    ] }\n    coordIndex [\n";
-        for (const auto& t : tris) f << "      " << t[0] << ", " << t[1] << ", " << t[2] << ", -1,\n";
+        for (const auto& t : tris)
+          f << "      " << t[0] << ", " << t[1] << ", " << t[2] << ", -1,\n";
         f << "    ]\n  }\n}\n";
         break;
       case MeshFormat::PovInclude:

@@ -28,7 +28,8 @@ void write_residuals(const std::string& path, const std::vector<double>& residua
 // Every element with corners of its own, so mesh output shows one colour per element.
 Model unwelded(const Model& model);
 
-// The report: header `object	source	side	area	r	g	b`, one row per surface in order.
+// The report: header `object	source	side	area	r	g	b`, one row per surface in
+// order.
 void write_report(const std::string& path, const Model& model,
                   const std::vector<SurfaceMean>& means);
 

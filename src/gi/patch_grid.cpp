@@ -52,8 +52,8 @@ int add_triangle(Model& model, const Vec3& a, const Vec3& b, const Vec3& c, int 
   int added = 0;
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i < n - j; ++i) {
-      added += model.add_element({at(i, j), at(i + 1, j), at(i, j + 1)}, m.emission,
-                                 m.reflectance, m.surface, m.occludes);
+      added += model.add_element({at(i, j), at(i + 1, j), at(i, j + 1)}, m.emission, m.reflectance,
+                                 m.surface, m.occludes);
       if (i + 1 < n - j) {
         added += model.add_element({at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)}, m.emission,
                                    m.reflectance, m.surface, m.occludes);

@@ -12,9 +12,13 @@ Vec3 vector_area2(const Poly& poly) {
   return s;
 }
 
-double area(const Poly& poly) { return 0.5 * length(vector_area2(poly)); }
+double area(const Poly& poly) {
+  return 0.5 * length(vector_area2(poly));
+}
 
-Vec3 unit_normal(const Poly& poly) { return normalize(vector_area2(poly)); }
+Vec3 unit_normal(const Poly& poly) {
+  return normalize(vector_area2(poly));
+}
 
 Vec3 centroid(const Poly& poly) {
   // Triangles of a fan weighted by their (signed, along the normal) areas.

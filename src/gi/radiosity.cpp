@@ -59,11 +59,15 @@ RadiosityResult solve_radiosity(const Model& model, const std::vector<scene::Lig
   r.form_factor_seconds = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
   switch (options.solver) {
-    case SolverKind::Jacobi: r.solution = solve_jacobi(model, F, emission, options.solve); break;
+    case SolverKind::Jacobi:
+      r.solution = solve_jacobi(model, F, emission, options.solve);
+      break;
     case SolverKind::GaussSeidel:
       r.solution = solve_gauss_seidel(model, F, emission, options.solve);
       break;
-    default: r.solution = solve_shooting(model, F, emission, options.solve); break;
+    default:
+      r.solution = solve_shooting(model, F, emission, options.solve);
+      break;
   }
   r.solve_seconds = seconds_since(t0);
   r.balance = energy_balance(model, F, r.direct, r.solution.radiosity);

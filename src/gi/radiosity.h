@@ -28,7 +28,7 @@ struct RadiosityOptions {
 struct RadiosityResult {
   Solution solution;
   std::vector<Rgb> direct;  // incident direct light per element (the first shot)
-  EnergyBalance balance;  // hierarchical: escaped is emitted - absorbed
+  EnergyBalance balance;    // hierarchical: escaped is emitted - absorbed
   double form_factor_seconds = 0, solve_seconds = 0;
   // Hierarchical: the leaves, which replace the input model for display (solution.radiosity is
   // per leaf); the links, tree nodes and the memory they take.

@@ -32,7 +32,8 @@ void grid(Piece& p, int nu, int nv, F&& f) {
         if (!face.empty() && length_squared(p.vertices[face.back()] - p.vertices[v]) == 0) continue;
         face.push_back(v);
       }
-      if (face.size() > 1 && length_squared(p.vertices[face.front()] - p.vertices[face.back()]) == 0)
+      if (face.size() > 1 &&
+          length_squared(p.vertices[face.front()] - p.vertices[face.back()]) == 0)
         face.pop_back();
       if (face.size() >= 3) p.faces.push_back(std::move(face));
     }
@@ -41,8 +42,8 @@ void grid(Piece& p, int nu, int nv, F&& f) {
 
 // The largest factor by which the transform stretches a length.
 double stretch(const math::Transform& w) {
-  return std::max({length(w.vector({1, 0, 0})), length(w.vector({0, 1, 0})),
-                   length(w.vector({0, 0, 1}))});
+  return std::max(
+      {length(w.vector({1, 0, 0})), length(w.vector({0, 1, 0})), length(w.vector({0, 0, 1}))});
 }
 
 void frame(const Vec3& axis, Vec3& u, Vec3& v) {
@@ -77,8 +78,9 @@ bool sphere_piece(const scene::Sphere& s, const math::Transform& w, double size,
   grid(out, around, bands, [&](double u, double t) {
     const double phi = kPi * (t - 0.5), a = -2 * kPi * u;
     if (t == 0 || t == 1) return w.point(s.center + Vec3{0, t == 0 ? -s.radius : s.radius, 0});
-    return w.point(s.center + Vec3{std::cos(phi) * std::cos(a), std::sin(phi),
-                                   std::cos(phi) * std::sin(a)} * s.radius);
+    return w.point(s.center +
+                   Vec3{std::cos(phi) * std::cos(a), std::sin(phi), std::cos(phi) * std::sin(a)} *
+                       s.radius);
   });
   out.solid = true;
   return true;
@@ -100,12 +102,12 @@ bool box_piece(const scene::Box& b, const math::Transform& w, double size, Piece
     else
       grid(out, nu, nv, [&](double s, double t) { return origin + u * s + v * t; });
   };
-  face(o, Y, X, ny, nx);          // bottom z = lo, outward -z
-  face(o + Z, X, Y, nx, ny);      // top
-  face(o, Z, Y, nz, ny);          // x = lo
-  face(o + X, Y, Z, ny, nz);      // x = hi
-  face(o, X, Z, nx, nz);          // y = lo
-  face(o + Y, Z, X, nz, nx);      // y = hi
+  face(o, Y, X, ny, nx);      // bottom z = lo, outward -z
+  face(o + Z, X, Y, nx, ny);  // top
+  face(o, Z, Y, nz, ny);      // x = lo
+  face(o + X, Y, Z, ny, nz);  // x = hi
+  face(o, X, Z, nx, nz);      // y = lo
+  face(o + Y, Z, X, nz, nx);  // y = hi
   out.solid = true;
   return true;
 }
@@ -136,8 +138,8 @@ bool cone_piece(const scene::Cone& c, const math::Transform& w, double size, Pie
   if (!c.open) {
     // Caps facing away from the body: the base along -axis, the cap along +axis.
     if (c.base_radius > 0)
-      annulus(out, w, c.base, u, v, 0, c.base_radius, around,
-              divisions(c.base_radius * k, size), true);
+      annulus(out, w, c.base, u, v, 0, c.base_radius, around, divisions(c.base_radius * k, size),
+              true);
     if (c.cap_radius > 0)
       annulus(out, w, c.cap, u, v, 0, c.cap_radius, around, divisions(c.cap_radius * k, size),
               false);
@@ -207,10 +209,14 @@ bool polygon_piece(const scene::Polygon& p, const math::Transform& w, double siz
   if (loop.size() == 4) {
     bool convex = true;
     for (int k = 0; k < 4; ++k)
-      convex = convex && dot(cross(loop[(k + 1) % 4] - loop[k], loop[(k + 2) % 4] - loop[(k + 1) % 4]), n) > 0;
+      convex =
+          convex &&
+          dot(cross(loop[(k + 1) % 4] - loop[k], loop[(k + 2) % 4] - loop[(k + 1) % 4]), n) > 0;
     if (convex) {
-      const int nu = divisions(std::max(length(loop[1] - loop[0]), length(loop[2] - loop[3])), size);
-      const int nv = divisions(std::max(length(loop[3] - loop[0]), length(loop[2] - loop[1])), size);
+      const int nu =
+          divisions(std::max(length(loop[1] - loop[0]), length(loop[2] - loop[3])), size);
+      const int nv =
+          divisions(std::max(length(loop[3] - loop[0]), length(loop[2] - loop[1])), size);
       grid(out, nu, nv, [&](double s, double t) {
         return lerp(lerp(loop[0], loop[1], s), lerp(loop[3], loop[2], s), t);
       });
@@ -250,7 +256,8 @@ bool polygon_piece(const scene::Polygon& p, const math::Transform& w, double siz
     }
     if (!cut) break;
   }
-  if (idx.size() == 3) any = triangle_piece(loop[idx[0]], loop[idx[1]], loop[idx[2]], size, out) || any;
+  if (idx.size() == 3)
+    any = triangle_piece(loop[idx[0]], loop[idx[1]], loop[idx[2]], size, out) || any;
   return any;
 }
 

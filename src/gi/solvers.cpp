@@ -5,20 +5,29 @@
 namespace strale::gi {
 
 bool parse_solver(const std::string& name, SolverKind& out) {
-  if (name == "jacobi") out = SolverKind::Jacobi;
-  else if (name == "gauss-seidel") out = SolverKind::GaussSeidel;
-  else if (name == "shooting") out = SolverKind::Shooting;
-  else if (name == "hierarchical") out = SolverKind::Hierarchical;
-  else return false;
+  if (name == "jacobi")
+    out = SolverKind::Jacobi;
+  else if (name == "gauss-seidel")
+    out = SolverKind::GaussSeidel;
+  else if (name == "shooting")
+    out = SolverKind::Shooting;
+  else if (name == "hierarchical")
+    out = SolverKind::Hierarchical;
+  else
+    return false;
   return true;
 }
 
 const char* solver_name(SolverKind kind) {
   switch (kind) {
-    case SolverKind::Jacobi: return "jacobi";
-    case SolverKind::GaussSeidel: return "gauss-seidel";
-    case SolverKind::Shooting: return "shooting";
-    case SolverKind::Hierarchical: return "hierarchical";
+    case SolverKind::Jacobi:
+      return "jacobi";
+    case SolverKind::GaussSeidel:
+      return "gauss-seidel";
+    case SolverKind::Shooting:
+      return "shooting";
+    case SolverKind::Hierarchical:
+      return "hierarchical";
   }
   return "?";
 }
@@ -31,11 +40,14 @@ std::vector<Rgb> own_emission(const Model& model) {
 
 namespace {
 
-double channels(const Rgb& c) { return std::fabs(c.x) + std::fabs(c.y) + std::fabs(c.z); }
+double channels(const Rgb& c) {
+  return std::fabs(c.x) + std::fabs(c.y) + std::fabs(c.z);
+}
 
 double emitted_power(const Model& model, const std::vector<Rgb>& emission) {
   double p = 0;
-  for (std::size_t i = 0; i < model.size(); ++i) p += model.elements[i].area * channels(emission[i]);
+  for (std::size_t i = 0; i < model.size(); ++i)
+    p += model.elements[i].area * channels(emission[i]);
   return p > 0 ? p : 1;  // nothing emitted: residuals stay absolute
 }
 
@@ -94,8 +106,8 @@ Solution solve_gauss_seidel(const Model& model, const FormFactors& F,
   return s;
 }
 
-Solution solve_shooting(const Model& model, const FormFactors& F,
-                        const std::vector<Rgb>& emission, const SolveOptions& options) {
+Solution solve_shooting(const Model& model, const FormFactors& F, const std::vector<Rgb>& emission,
+                        const SolveOptions& options) {
   const std::size_t n = model.size();
   const double power = emitted_power(model, emission);
   Solution s;
@@ -127,7 +139,8 @@ Solution solve_shooting(const Model& model, const FormFactors& F,
     for (std::size_t j = 0; j < n; ++j) {
       if (row[j] == 0.0f) continue;
       // F_ji = F_ij A_i / A_j
-      const Rgb add = model.elements[j].reflectance * db * (double(row[j]) * a_i / model.elements[j].area);
+      const Rgb add =
+          model.elements[j].reflectance * db * (double(row[j]) * a_i / model.elements[j].area);
       s.radiosity[j] += add;
       unshot[j] += add;
     }

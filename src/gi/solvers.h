@@ -21,16 +21,16 @@ bool parse_solver(const std::string& name, SolverKind& out);
 const char* solver_name(SolverKind kind);
 
 struct SolveOptions {
-  double tolerance = 1e-4;  // stop once the residual is at most this
+  double tolerance = 1e-4;    // stop once the residual is at most this
   int max_iterations = 1000;  // sweeps (Jacobi, Gauss-Seidel) or shots (shooting)
   bool ambient = true;        // shooting: add Cohen et al.'s ambient term to the result
 };
 
 struct Solution {
-  std::vector<Rgb> radiosity;   // per element
-  std::vector<double> residual; // per iteration (a shooting iteration is one shot)
+  std::vector<Rgb> radiosity;    // per element
+  std::vector<double> residual;  // per iteration (a shooting iteration is one shot)
   int iterations = 0;
-  Rgb ambient;                  // shooting: the ambient term included in `radiosity`
+  Rgb ambient;  // shooting: the ambient term included in `radiosity`
 };
 
 // `emission` is the element's own E plus any first shot of direct light (see direct_light.h).
@@ -41,8 +41,8 @@ Solution solve_gauss_seidel(const Model& model, const FormFactors& F,
 // Progressive refinement (Cohen, Chen, Wallace, Greenberg 1988): the element with the most
 // unshot power shoots it to all others, F_ji = F_ij A_i / A_j. The ambient term estimates what
 // is not shot yet: (unshot power / total area) / (1 - area-weighted mean reflectance).
-Solution solve_shooting(const Model& model, const FormFactors& F,
-                        const std::vector<Rgb>& emission, const SolveOptions& options);
+Solution solve_shooting(const Model& model, const FormFactors& F, const std::vector<Rgb>& emission,
+                        const SolveOptions& options);
 
 // Element emissions as a vector (no direct light).
 std::vector<Rgb> own_emission(const Model& model);

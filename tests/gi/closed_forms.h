@@ -31,8 +31,8 @@ inline double perpendicular_rectangles(double l, double w, double h) {
 
 // Parallel rectangles in any position (Gross, Spindler, Hahne 1981): rectangle 1 spans
 // [x1, x2] x [y1, y2], rectangle 2 [u1, u2] x [v1, v2] at distance z.
-inline double parallel_rectangles(double x1, double x2, double y1, double y2, double u1,
-                                  double u2, double v1, double v2, double z) {
+inline double parallel_rectangles(double x1, double x2, double y1, double y2, double u1, double u2,
+                                  double v1, double v2, double z) {
   auto G = [z](double x, double y) {
     const double a = std::sqrt(x * x + z * z), b = std::sqrt(y * y + z * z);
     double s = 0;

@@ -43,7 +43,8 @@ TEST(PointToPolygon, CoaxialDisc) {
   double f = 0;
   for (int k = 0; k < n; ++k) {
     const double a0 = 2 * std::numbers::pi * k / n, a1 = 2 * std::numbers::pi * (k + 1) / n;
-    const Poly t{{0, 0, H}, {R * std::cos(a0), R * std::sin(a0), H},
+    const Poly t{{0, 0, H},
+                 {R * std::cos(a0), R * std::sin(a0), H},
                  {R * std::cos(a1), R * std::sin(a1), H}};
     f += point_to_polygon({0, 0, 0}, {0, 0, 1}, t);
   }
@@ -151,8 +152,8 @@ TEST(FormFactorMatrix, HemicubeConvergesWithResolution) {
     FormFactorOptions o;
     o.method = FormFactorMethod::Hemicube;
     o.hemicube_resolution = res;
-    const double err = std::fabs(surface_factor(m, compute_form_factors(m, o, nullptr), 0, 1) -
-                                 0.199825);
+    const double err =
+        std::fabs(surface_factor(m, compute_form_factors(m, o, nullptr), 0, 1) - 0.199825);
     EXPECT_LT(err, last) << res;
     last = err;
   }

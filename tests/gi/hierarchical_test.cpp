@@ -1,8 +1,8 @@
 // The hierarchical solver against the same closed forms as the matrix solvers.
 #include <gtest/gtest.h>
 
-#include "gi/hierarchical.h"
 #include "gi/display.h"
+#include "gi/hierarchical.h"
 #include "test_models.h"
 
 namespace strale::gi {
@@ -38,7 +38,8 @@ TEST(Hierarchical, TwoSquaresGiveRhoFE) {
   Model m;
   m.surfaces = {{1, Side::Front, ""}, {2, Side::Front, ""}};
   add_parallelogram(m, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 1, 1, {{2, 2, 2}, {0, 0, 0}, 0, true});
-  add_parallelogram(m, {0, 0, 1}, {0, 1, 0}, {1, 0, 0}, 1, 1, {{0, 0, 0}, {0.5, 0.5, 0.5}, 1, true});
+  add_parallelogram(m, {0, 0, 1}, {0, 1, 0}, {1, 0, 0}, 1, 1,
+                    {{0, 0, 0}, {0.5, 0.5, 0.5}, 1, true});
   const Visibility vis(m);
   HierarchicalOptions o;
   o.min_area = 1.0 / 1024;

@@ -16,7 +16,8 @@ namespace {
 Model unit_square(int n) {
   Model m;
   m.surfaces = {{1, Side::Front, ""}};
-  add_parallelogram(m, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, n, n, {{0, 0, 0}, {0.5, 0.5, 0.5}, 0, true});
+  add_parallelogram(m, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, n, n,
+                    {{0, 0, 0}, {0.5, 0.5, 0.5}, 0, true});
   return m;
 }
 
@@ -71,7 +72,8 @@ TEST(DirectLight, AreaLightShadowIsTheFractionOfPointsSeen) {
   Model m = unit_square(1);
   // A blocker over half of a 1 x 2 light grid (x < 0.5 side), high up near the light.
   m.surfaces.push_back({2, Side::Front, ""});
-  add_parallelogram(m, {-5, -5, 1.9}, {0, 10, 0}, {4.9, 0, 0}, 1, 1, {{0, 0, 0}, {0, 0, 0}, 1, true});
+  add_parallelogram(m, {-5, -5, 1.9}, {0, 10, 0}, {4.9, 0, 0}, 1, 1,
+                    {{0, 0, 0}, {0, 0, 0}, 1, true});
   scene::Light l;
   l.location = {0.5, 0.5, 2};
   l.area = true;

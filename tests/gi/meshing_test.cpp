@@ -43,8 +43,10 @@ TEST(Meshing, SphereBothSidesOutwardAndInward) {
   EXPECT_DOUBLE_EQ(side_area(m, 0), side_area(m, 1));
   for (const Element& e : m.elements) {
     const double d = dot(e.normal, e.center - Vec3{1, 2, 3});
-    if (e.surface == 0) EXPECT_GT(d, 0);
-    else EXPECT_LT(d, 0);
+    if (e.surface == 0)
+      EXPECT_GT(d, 0);
+    else
+      EXPECT_LT(d, 0);
     EXPECT_EQ(e.occludes, e.surface == 0);  // the inside lies on the outside: tested once
   }
 }
@@ -64,8 +66,8 @@ TEST(Meshing, BoxUnderATransformKeepsItsArea) {
 }
 
 TEST(Meshing, DiscCylinderConeTriangleAreas) {
-  EXPECT_NEAR(side_area(mesh({object(scene::Disc{{0, 0, 0}, {0, 0, 1}, 2, 1})}, 0.05), 0),
-              kPi * 3, kPi * 3 * 1e-3);
+  EXPECT_NEAR(side_area(mesh({object(scene::Disc{{0, 0, 0}, {0, 0, 1}, 2, 1})}, 0.05), 0), kPi * 3,
+              kPi * 3 * 1e-3);
   // Closed cylinder: side 2 pi r h plus two caps.
   EXPECT_NEAR(side_area(mesh({object(scene::Cylinder{{0, 0, 0}, {0, 3, 0}, 1, false})}, 0.05), 0),
               2 * kPi * 3 + 2 * kPi, (2 * kPi * 4) * 1e-3);
@@ -93,8 +95,8 @@ TEST(Meshing, CylinderCapsMeetTheSideCornerToCorner) {
 
 TEST(Meshing, PlaneClippedToTheSceneBounds) {
   // The plane y = 0 under a box spanning x 4 and z 3: the bounds' bottom, area 12.
-  const Model m = mesh({object(scene::Box{{-1, 0, -2}, {3, 1, 1}}),
-                        object(scene::Plane{{0, 1, 0}, 0})}, 0.7);
+  const Model m =
+      mesh({object(scene::Box{{-1, 0, -2}, {3, 1, 1}}), object(scene::Plane{{0, 1, 0}, 0})}, 0.7);
   EXPECT_NEAR(side_area(m, 2), 12.0, 1e-9);
   for (const Element& e : m.elements)
     if (e.surface == 2) {
@@ -105,8 +107,8 @@ TEST(Meshing, PlaneClippedToTheSceneBounds) {
 TEST(Meshing, ConcentricSpheresFormFactors) {
   // From the inside of the outer sphere: F to the inner sphere is A_inner / A_outer (the inner
   // sees only the outer), the rest to itself. Computed for the tessellated areas.
-  const Model m = mesh({object(scene::Sphere{{0, 0, 0}, 0.5}), object(scene::Sphere{{0, 0, 0}, 1})},
-                       0.3);
+  const Model m =
+      mesh({object(scene::Sphere{{0, 0, 0}, 0.5}), object(scene::Sphere{{0, 0, 0}, 1})}, 0.3);
   const double ratio = side_area(m, 0) / side_area(m, 3);
   EXPECT_NEAR(ratio, 0.25, 0.02);
   const Visibility vis(m);

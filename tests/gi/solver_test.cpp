@@ -36,7 +36,7 @@ TEST(WhiteFurnace, EverySolverGivesEOverOneMinusRho) {
   const double exact = kE / (1 - kRho);
   for (SolverKind kind : {SolverKind::Jacobi, SolverKind::GaussSeidel, SolverKind::Shooting}) {
     const std::vector<Rgb> e = own_emission(f.model);
-    const Solution s = kind == SolverKind::Jacobi ? solve_jacobi(f.model, f.F, e, o)
+    const Solution s = kind == SolverKind::Jacobi        ? solve_jacobi(f.model, f.F, e, o)
                        : kind == SolverKind::GaussSeidel ? solve_gauss_seidel(f.model, f.F, e, o)
                                                          : solve_shooting(f.model, f.F, e, o);
     ASSERT_FALSE(s.residual.empty());
@@ -147,7 +147,8 @@ TEST(Solvers, ShootingMatchesGaussSeidelOnAnOpenScene) {
   }
   // Each residual sequence falls.
   for (const Solution* s : {&gs, &ja})
-    for (std::size_t k = 1; k < s->residual.size(); ++k) EXPECT_LE(s->residual[k], s->residual[k - 1]);
+    for (std::size_t k = 1; k < s->residual.size(); ++k)
+      EXPECT_LE(s->residual[k], s->residual[k - 1]);
 }
 
 }  // namespace

@@ -29,9 +29,8 @@ class Tool : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("strale_radiosity_" + std::string(::testing::UnitTest::GetInstance()
-                                                  ->current_test_info()
-                                                  ->name()));
+           ("strale_radiosity_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -82,11 +81,13 @@ TEST_F(Tool, TwoSquaresGiveRhoFE) {
   const std::string scene = write("squares.pov", kSquares);
   for (const char* method : {"analytic", "raycast", "hemicube"}) {
     const std::string tsv = (dir_ / "r.tsv").string();
-    const Outcome r = run(scene + " --element-size 0.125 --form-factors " + method + " --report " + tsv);
+    const Outcome r =
+        run(scene + " --element-size 0.125 --form-factors " + method + " --report " + tsv);
     ASSERT_EQ(r.status, 0) << r.err;
     const auto rows = report(tsv);
     ASSERT_EQ(rows.size(), 5u);
-    EXPECT_EQ(rows[0], (std::vector<std::string>{"object", "source", "side", "area", "r", "g", "b"}));
+    EXPECT_EQ(rows[0],
+              (std::vector<std::string>{"object", "source", "side", "area", "r", "g", "b"}));
     // The upper square's lit side is its front (the polygon's normal points down, -y).
     ASSERT_EQ(rows[3].size(), 7u);
     EXPECT_EQ(rows[3][0], "2");
@@ -108,8 +109,10 @@ box { <0,0,0>, <1,2,1> pigment { rgb 1 } finish { emission 0.25 diffuse 0.8 ambi
 )");
   const std::string tsv = (dir_ / "f.tsv").string();
   for (const char* solver : {"jacobi", "gauss-seidel", "shooting"}) {
-    const Outcome r = run(scene + " --element-size 0.25 --form-factors analytic --tolerance 1e-7 "
-                      "--solver " + solver + " --report " + tsv);
+    const Outcome r = run(scene +
+                          " --element-size 0.25 --form-factors analytic --tolerance 1e-7 "
+                          "--solver " +
+                          solver + " --report " + tsv);
     ASSERT_EQ(r.status, 0) << r.err;
     const auto rows = report(tsv);
     ASSERT_EQ(rows.size(), 3u);

@@ -17,13 +17,17 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void warn(const std::string& text) { std::fprintf(stderr, "%s\n", text.c_str()); }
+void warn(const std::string& text) {
+  std::fprintf(stderr, "%s\n", text.c_str());
+}
 
 int run(const app::RadiosityCommand& cmd) {
   gi::MeshFormat format{};
   if (!cmd.output.empty() && !gi::format_from_path(cmd.output, format)) {
-    std::fprintf(stderr, "strale-radiosity: error: cannot tell the format of '%s' (use .ply, "
-                         ".obj, .wrl or .inc)\n", cmd.output.c_str());
+    std::fprintf(stderr,
+                 "strale-radiosity: error: cannot tell the format of '%s' (use .ply, "
+                 ".obj, .wrl or .inc)\n",
+                 cmd.output.c_str());
     return 2;
   }
   if (!fs::exists(cmd.scene)) {

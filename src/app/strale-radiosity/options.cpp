@@ -41,7 +41,8 @@ RadiosityCommand parse_radiosity_command(const std::vector<std::string>& args) {
       c.library_paths.push_back(a.substr(2));
     } else if (a == "--element-size") {
       const double s = number(a, value());
-      if (!(s > 0)) throw CommandError("error: --element-size must be positive (got " + args[i] + ")");
+      if (!(s > 0))
+        throw CommandError("error: --element-size must be positive (got " + args[i] + ")");
       c.element_size = s;
     } else if (a == "--solver") {
       if (!gi::parse_solver(value(), c.solver))

@@ -20,9 +20,9 @@ struct RadiosityCommand {
   double tolerance = 1e-4;
   std::optional<int> iterations;
   int hemicube_resolution = 128;
-  double patch_factor = 32;   // hierarchical: patches are this many element sizes across
-  double bf_epsilon = 1e-3;   // hierarchical: BF refinement threshold (x the largest emission)
-  int threads = 0;  // 0: all cores
+  double patch_factor = 32;  // hierarchical: patches are this many element sizes across
+  double bf_epsilon = 1e-3;  // hierarchical: BF refinement threshold (x the largest emission)
+  int threads = 0;           // 0: all cores
   std::string output, report;
   std::string residuals;  // iteration<TAB>residual per line
   bool flat = false;      // mesh output: one colour per element (shows the elements)
