@@ -16,5 +16,6 @@ add_library(strale_gi STATIC
   output.cpp
   radiosity.cpp
   hierarchical.cpp
+  solution_file.cpp
 )
 target_link_libraries(strale_gi PUBLIC strale_scene strale_math strale_options Threads::Threads)

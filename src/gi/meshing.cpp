@@ -184,6 +184,12 @@ std::string file_line(const scene::SourceLocation& w) {
 
 }  // namespace
 
+std::optional<Rgb> ambient_emission(const scene::Scene& scene) {
+  if (!scene.settings.radiosity) return std::nullopt;
+  const scene::Color& a = scene.settings.ambient_light;
+  return Rgb{a.r, a.g, a.b};
+}
+
 Model mesh_scene(const scene::Scene& scene, const MeshingOptions& options) {
   if (!(options.element_size > 0) || !std::isfinite(options.element_size))
     throw MeshingError("the element size must be a positive number (got " +

@@ -32,4 +32,8 @@ struct MeshingError : std::runtime_error {
 // (object k's front is surface 2(k-1), its back 2(k-1)+1), whether or not it got elements.
 Model mesh_scene(const scene::Scene& scene, const MeshingOptions& options);
 
+// MeshingOptions::ambient_light as POV-Ray 3.7 has it: the scene's ambient_light when the scene
+// has radiosity { } (ambient surfaces then light others), else unset.
+std::optional<Rgb> ambient_emission(const scene::Scene& scene);
+
 }  // namespace strale::gi

@@ -4,6 +4,7 @@ add_executable(gi_test
   meshing_test.cpp
   hierarchical_test.cpp
   light_test.cpp
+  solution_file_test.cpp
 
 )
 target_link_libraries(gi_test PRIVATE strale_gi GTest::gtest_main)

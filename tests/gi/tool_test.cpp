@@ -140,6 +140,32 @@ polygon { 5, <21, 54, 22>, <34, 54, 22>, <34, 54, 33>, <21, 54, 33>, <21, 54, 22
   EXPECT_NEAR(printed(r.out, "absorbed power"), emitted, 1e-3 * emitted) << r.out;
 }
 
+TEST_F(Tool, SolutionFileIsCheckedAgainstItsScene) {
+  const std::string scene = write("squares.pov", kSquares);
+  const std::string srad = (dir_ / "s.srad").string();
+  ASSERT_EQ(run(scene + " --element-size 0.5 -o " + srad).status, 0);
+  Outcome r = run(scene + " --verify " + srad);
+  EXPECT_EQ(r.status, 0) << r.err;
+  // The same squares, one of another colour: another scene.
+  std::string moved = kSquares;
+  moved.replace(moved.find("0.25>"), 5, "0.3>");
+  r = run(write("moved.pov", moved) + " --verify " + srad);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("another scene"), std::string::npos) << r.err;
+  // Damaged: the last line cut off.
+  std::string text;
+  {
+    std::ifstream in(srad);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    text = ss.str();
+  }
+  std::ofstream(srad) << text.substr(0, text.rfind("checksum"));
+  r = run(scene + " --verify " + srad);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("s.srad:"), std::string::npos) << r.err;
+}
+
 TEST_F(Tool, WritesEachMeshFormat) {
   const std::string scene = write("squares.pov", kSquares);
   for (const char* ext : {"ply", "obj", "wrl", "inc"}) {

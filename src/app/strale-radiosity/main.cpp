@@ -9,6 +9,7 @@
 #include "gi/meshing.h"
 #include "gi/output.h"
 #include "gi/radiosity.h"
+#include "gi/solution_file.h"
 #include "math/bbox.h"
 #include "sdl/parse.h"
 
@@ -23,10 +24,11 @@ void warn(const std::string& text) {
 
 int run(const app::RadiosityCommand& cmd) {
   gi::MeshFormat format{};
-  if (!cmd.output.empty() && !gi::format_from_path(cmd.output, format)) {
+  const bool solution_out = fs::path(cmd.output).extension() == ".srad";
+  if (!cmd.output.empty() && !solution_out && !gi::format_from_path(cmd.output, format)) {
     std::fprintf(stderr,
                  "strale-radiosity: error: cannot tell the format of '%s' (use .ply, "
-                 ".obj, .wrl or .inc)\n",
+                 ".obj, .wrl, .inc or .srad)\n",
                  cmd.output.c_str());
     return 2;
   }
@@ -48,13 +50,19 @@ int run(const app::RadiosityCommand& cmd) {
     return 1;
   }
 
+  if (!cmd.verify.empty()) {
+    // A saved solution against this scene: damaged files and other scenes are refused.
+    const gi::SolutionFile s = gi::read_solution(cmd.verify);
+    gi::check_solution_scene(cmd.verify, s, scene);
+    std::printf("%s: the solution belongs to this scene (%zu elements)\n", cmd.verify.c_str(),
+                s.model.size());
+    return 0;
+  }
+
   gi::MeshingOptions mopt;
   mopt.warn = warn;
   // POV-Ray 3.7 lets ambient surfaces light the others when radiosity is on.
-  if (scene.settings.radiosity) {
-    const scene::Color& a = scene.settings.ambient_light;
-    mopt.ambient_light = gi::Rgb{a.r, a.g, a.b};
-  }
+  mopt.ambient_light = gi::ambient_emission(scene);
   double size = 0;
   if (cmd.element_size) {
     size = *cmd.element_size;
@@ -105,7 +113,14 @@ int run(const app::RadiosityCommand& cmd) {
   std::printf("escaped power\t%.6g\n", r.balance.escaped);
   std::printf("form factors\t%.3f s\nsolve\t%.3f s\n", r.form_factor_seconds, r.solve_seconds);
 
-  if (!cmd.output.empty()) {
+  if (solution_out) {
+    gi::SolutionFile s;
+    s.mesh_size = mopt.element_size;
+    s.fingerprint = gi::fingerprint(model);
+    s.model = shown;
+    s.radiosity = r.solution.radiosity;
+    gi::write_solution(cmd.output, s);
+  } else if (!cmd.output.empty()) {
     double extent = 0;
     math::BBox b;
     for (const math::Vec3& v : shown.vertices) b.extend(v);
@@ -136,6 +151,9 @@ int main(int argc, char** argv) {
       return 0;
     }
     return run(cmd);
+  } catch (const gi::SolutionError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 1;
   } catch (const app::CommandError& e) {
     std::fprintf(stderr, "strale-radiosity: %s\n%s", e.what(), app::radiosity_usage().c_str());
     return 2;

@@ -23,8 +23,9 @@ std::string radiosity_usage() {
          "         [--form-factors analytic|hemicube|raycast] [--hemicube-resolution N]\n"
          "         [--tolerance T] [--iterations N] [--threads N] [-o OUT] [--report FILE.tsv]\n"
          "         [--patch-factor K] [--bf-epsilon E]   (hierarchical)\n"
-         "         [--residuals FILE.tsv] [--flat]\n"
-         "OUT by extension: .ply, .obj, .wrl (VRML 97), .inc (POV-Ray mesh2 include)\n";
+         "         [--residuals FILE.tsv] [--flat] [--verify SOLUTION.srad]\n"
+         "OUT by extension: .ply, .obj, .wrl (VRML 97), .inc (POV-Ray mesh2 include),\n"
+         "  .srad (Strale's solution file)\n";
 }
 
 RadiosityCommand parse_radiosity_command(const std::vector<std::string>& args) {
@@ -82,6 +83,8 @@ RadiosityCommand parse_radiosity_command(const std::vector<std::string>& args) {
       c.report = value();
     } else if (a == "--residuals") {
       c.residuals = value();
+    } else if (a == "--verify") {
+      c.verify = value();
     } else if (a == "--flat") {
       c.flat = true;
     } else if (!a.empty() && a[0] == '-' && a.size() > 1) {

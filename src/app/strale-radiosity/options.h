@@ -25,6 +25,7 @@ struct RadiosityCommand {
   int threads = 0;           // 0: all cores
   std::string output, report;
   std::string residuals;  // iteration<TAB>residual per line
+  std::string verify;     // a .srad solution to check against the scene (nothing is solved)
   bool flat = false;      // mesh output: one colour per element (shows the elements)
   bool help = false;
 };
