@@ -4,9 +4,10 @@
 # element mesh and the Gouraud result rendered by POV-Ray 3.7 from the .inc the tool writes, and
 # the hierarchical solver's scale on bench/scenes/radiosity_room.pov (elements, links, memory,
 # wall time). Usage: bench/radiosity.sh [cornell element size] [room element sizes...]
+# (STRALE_RADIOSITY names another strale-radiosity executable.)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-tool=build/src/app/strale-radiosity/strale-radiosity
+tool=${STRALE_RADIOSITY:-build/src/app/strale-radiosity/strale-radiosity}
 [ -x "$tool" ] || { echo "build strale-radiosity first" >&2; exit 1; }
 size=${1:-8}
 shift || true

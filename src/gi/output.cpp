@@ -119,16 +119,18 @@ void write_mesh(const std::string& path, MeshFormat format, const Model& model,
         f << "    ]\n  }\n}\n";
         break;
       case MeshFormat::PovInclude:
-        // One mesh2 whose vertices each carry a texture that emits the vertex's radiosity;
-        // POV-Ray interpolates the three textures of a face (Gouraud).
+        // One mesh2 whose vertices each carry a texture showing the vertex's radiosity as
+        // ambient 1 (with the default ambient_light 1); POV-Ray interpolates the three textures
+        // of a face (Gouraud). Ambient rather than emission: Strale's renderer shows both the
+        // same way only for ambient today.
         f << "// Strale radiosity solution: #include it; the colours are linear radiosities, so\n"
-          << "// render with assumed_gamma 1.0. Declares StraleRadiosity.\n"
+          << "// render with assumed_gamma 1.0 and ambient_light 1. Declares StraleRadiosity.\n"
           << "#declare StraleRadiosity = mesh2 {\n  vertex_vectors { " << p.size() << ",\n";
         for (const Vec3& q : p) f << "    <" << q.x << ", " << q.y << ", " << q.z << ">,\n";
         f << "  }\n  texture_list { " << c.size() << ",\n";
         for (const Rgb& q : c)
           f << "    texture { pigment { rgb <" << q.x << ", " << q.y << ", " << q.z
-            << "> } finish { ambient 0 diffuse 0 emission 1 } }\n";
+            << "> } finish { ambient 1 diffuse 0 } }\n";
         f << "  }\n  face_indices { " << tris.size() << ",\n";
         for (const auto& t : tris)
           f << "    <" << t[0] << ", " << t[1] << ", " << t[2] << ">, " << t[0] << ", " << t[1]

@@ -180,6 +180,28 @@ TEST_F(Tool, WritesEachMeshFormat) {
   }
 }
 
+TEST_F(Tool, IncludeFileRendersInPovRay) {
+  if (std::system("command -v povray > /dev/null 2>&1") != 0) GTEST_SKIP() << "no povray";
+  const std::string scene = write("squares.pov", kSquares);
+  const std::string inc = (dir_ / "s.inc").string();
+  ASSERT_EQ(run(scene + " --element-size 0.25 -o " + inc).status, 0);
+  const std::string view = write("view.pov",
+                                 "#version 3.7;\n"
+                                 "global_settings { assumed_gamma 1.0 }\n"
+                                 "camera { location <0.5, 0.5, -1.2> "
+                                 "look_at <0.5, 0.5, 0.5> }\n"
+                                 "#include \"" +
+                                     inc +
+                                     "\"\n"
+                                     "object { StraleRadiosity }\n");
+  const std::string png = (dir_ / "view.png").string();
+  const int rc = std::system(("povray +I" + view + " +O" + png + " +W32 +H24 -D -GA > " +
+                              (dir_ / "pov.txt").string() + " 2>&1")
+                                 .c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 0);
+  EXPECT_TRUE(fs::exists(png));
+}
+
 TEST_F(Tool, BadInputWritesNothing) {
   const std::string out = (dir_ / "out.ply").string();
   const std::string tsv = (dir_ / "out.tsv").string();
