@@ -1,6 +1,7 @@
 // strale-radiosity end to end: closed forms through the real tool, the report's format, and bad
 // input (clear message, non-zero exit, nothing written).
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
