@@ -14,10 +14,12 @@ set(STRALE_PARTS
   shapes
   shading
   render
+  gi
   app/strale
   app/strale-curve
   app/strale-mesh
   app/strale-compare
+  app/strale-radiosity
 )
 foreach(part IN LISTS STRALE_PARTS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)

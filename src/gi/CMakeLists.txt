@@ -1,0 +1,21 @@
+# Classical radiosity: elements, form factors, solvers, meshing of scenes, output.
+add_library(strale_gi STATIC
+  polygon.cpp
+  model.cpp
+  form_factor.cpp
+  visibility.cpp
+  hemicube.cpp
+  form_factor_matrix.cpp
+  solvers.cpp
+  patch_grid.cpp
+  materials.cpp
+  shape_pieces.cpp
+  meshing.cpp
+  direct_light.cpp
+  display.cpp
+  output.cpp
+  radiosity.cpp
+  hierarchical.cpp
+  solution_file.cpp
+)
+target_link_libraries(strale_gi PUBLIC strale_scene strale_math strale_options Threads::Threads)
