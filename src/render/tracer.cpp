@@ -186,7 +186,9 @@ Rgb Tracer::shade(const Ray& ray, const SurfacePoint& sp, int level, double weig
   const double transmit_all = pc.f + pc.t;
   const double opacity = 1 - transmit_all;
 
-  Rgb col = Rgb(fin.ambient) * pig * Rgb(scene_.settings.ambient_light) + Rgb(fin.emission);
+  // Ambient and emission both take the pigment's colour (measured: emission 1 on rgb
+  // <0.3, 0.1, 0.05> shows that colour in POV-Ray 3.7).
+  Rgb col = (Rgb(fin.ambient) * Rgb(scene_.settings.ambient_light) + Rgb(fin.emission)) * pig;
   Lit lit = direct_light(ray, sp, pig, media, st);
   col += lit.diffuse;
   col *= opacity;

@@ -198,3 +198,15 @@ sphere { 0, 1 pigment { rgbt <1, 1, 1, 1> } finish { ambient 0 diffuse 0.5 phong
   // surface, lit through the clear front, shines as much from inside.
   EXPECT_NEAR(trace(*rs, Ray{{0, 0, -5}, {0, 0, 1}}).r, 2, 1e-9);
 }
+
+TEST(Finish, EmissionTakesThePigmentsColour) {
+  // POV-Ray 3.7 (measured): emission 1 on rgb <0.3, 0.1, 0.05> shows that colour, not white.
+  auto rs = build(R"(
+global_settings { assumed_gamma 1 }
+sphere { 0, 1 pigment { rgb <0.3, 0.1, 0.05> } finish { ambient 0 diffuse 0 emission 1 } }
+)");
+  shading::Rgb c = trace(*rs, Ray{{0, 0, -5}, {0, 0, 1}});
+  EXPECT_NEAR(c.r, 0.3, 1e-12);
+  EXPECT_NEAR(c.g, 0.1, 1e-12);
+  EXPECT_NEAR(c.b, 0.05, 1e-12);
+}
