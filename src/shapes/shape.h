@@ -130,18 +130,30 @@ bool nearest_hit(Gather&& gather, Hit& hit) {
 }
 
 // The nearest of a shape's hits in (tmin, tmax) that keep(hit) accepts: CSG and clipped_by
-// filter a child's hits by inside tests. Re-entrant (a filtered shape inside another).
+// filter a child's hits by inside tests. The shape's own nearest-hit test is asked first, and
+// again beyond each rejected hit (most first hits are kept, and a nearest hit is far cheaper
+// than all of them); after a few rejections, every hit at once. Re-entrant.
 template <class Keep>
 bool nearest_kept(const Shape& s, const Ray& ray, double tmin, double tmax, Keep&& keep,
                   Hit& hit) {
+  double lo = tmin;
+  for (int tries = 0; tries < 4; ++tries) {
+    Hit h;
+    if (!s.intersect(ray, lo, tmax, h)) return false;
+    if (keep(h)) {
+      hit = h;
+      return true;
+    }
+    lo = h.t;  // hits are strictly beyond tmin, so the next query passes this one
+  }
   thread_local std::vector<Hit> buf;
   std::vector<Hit> local;
   local.swap(buf);  // a nested call finds the buffer empty and makes its own
   local.clear();
-  s.intersect_all(ray, tmin, local);
+  s.intersect_all(ray, lo, local);
   bool found = false;
   for (const Hit& h : local) {
-    if (h.t >= tmax || !keep(h)) continue;
+    if (h.t <= lo || h.t >= tmax || !keep(h)) continue;
     hit = h;
     tmax = h.t;
     found = true;
