@@ -147,7 +147,11 @@ class Interpreter {
   bool try_transform(const Token& t, scene::Transform& out);
   scene::Transform parse_transform_block();
   scene::PigmentPtr parse_pigment(const Token& open);  // texture.cpp
-  std::shared_ptr<const scene::Finish> parse_finish(const Token& open);
+  // A finish block. Written in a texture or on an object it changes the finish that is there
+  // (`base`: the texture's, itself from #default), as POV-Ray does; alone it starts from
+  // #default's finish (measured with povray).
+  std::shared_ptr<const scene::Finish> parse_finish(const Token& open,
+                                                    const scene::Finish* base = nullptr);
   scene::TexturePtr parse_texture(const Token& open);
   std::shared_ptr<const scene::Interior> parse_interior(const Token& open);
   std::shared_ptr<const MaterialValue> parse_material(const Token& open);

@@ -162,7 +162,7 @@ void surface_item(Interpreter& in, scene::Object& o, const Token& t) {
   } else if (t.is(Kw::k_normal)) {
     tex->normal = placed(in.parse_normal(t));  // the renderer warns where it is used
   } else {
-    tex->finish = in.parse_finish(t);
+    tex->finish = in.parse_finish(t, tex->finish.get());
   }
   o.texture = tex;
   if (layered) {

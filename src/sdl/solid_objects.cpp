@@ -108,7 +108,7 @@ void parse_component_mods(Interpreter& in, const Token& kw, scene::BlobComponent
       tmp.texture = tex;
     } else if (t.is(Kw::k_finish)) {
       auto tex = in.own_texture(tmp);
-      tex->finish = in.parse_finish(t);
+      tex->finish = in.parse_finish(t, tex->finish.get());
       tmp.texture = tex;
     } else if (t.is(Kw::k_texture)) {
       auto tex = std::make_shared<scene::Texture>(*in.parse_texture(t));

@@ -148,7 +148,7 @@ void TextureParser::body(const Token& open, std::shared_ptr<scene::Texture>& tex
           if (t.is(Kw::k_pigment)) {
             tex->pigment = in_.parse_pigment(t);
           } else if (t.is(Kw::k_finish)) {
-            tex->finish = in_.parse_finish(t);
+            tex->finish = in_.parse_finish(t, tex->finish.get());
           } else {
             tex->normal = in_.parse_normal(t);  // the renderer warns where it is used
           }
@@ -279,10 +279,13 @@ void Interpreter::skip_block(const Token& open, const std::string& what) {
   }
 }
 
-std::shared_ptr<const scene::Finish> Interpreter::parse_finish(const Token& kw) {
+std::shared_ptr<const scene::Finish> Interpreter::parse_finish(const Token& kw,
+                                                            const scene::Finish* base) {
   expect_lbrace("finish");
   NestGuard guard(*this, kw);
-  auto f = std::make_shared<scene::Finish>();
+  // Alone (#declare F = finish { }), a finish starts from #default's, as POV-Ray's does.
+  if (!base && default_texture_) base = default_texture_->finish.get();
+  auto f = base ? std::make_shared<scene::Finish>(*base) : std::make_shared<scene::Finish>();
   take_value(*this, ValueType::Finish, *f);
   f->where = where(kw);
   for (;;) {
@@ -525,7 +528,7 @@ void Interpreter::parse_default(const Token& kw) {
     } else if (t.is(Kw::k_pigment)) {
       d->pigment = parse_pigment(t);
     } else if (t.is(Kw::k_finish)) {
-      d->finish = parse_finish(t);
+      d->finish = parse_finish(t, d->finish.get());
     } else if (t.is(Kw::k_normal)) {
       d->normal = parse_normal(t);  // the renderer warns where it is used
     } else {

@@ -230,5 +230,25 @@ TEST(TexturePatterns, Errors) {
                "expected pigment");
 }
 
+TEST(Finish, ABlockInATextureChangesTheFinishThatIsThere) {
+  // POV-Ray 3.7 (measured: objects/primitiv.pov's finish { phong 1 } keeps #default's
+  // diffuse 0.9): a finish written in a texture or on an object modifies the current one.
+  auto s = parse(
+      "#default { finish { ambient 0.1 diffuse 0.9 } }\n"
+      "#declare F = finish { phong 1 }\n"
+      "sphere { 0, 1 texture { pigment { rgb 1 } finish { phong 1 } } }\n"
+      "sphere { 0, 1 pigment { rgb 1 } finish { specular 0.5 } }\n"
+      "sphere { 0, 1 texture { pigment { rgb 1 } finish { F } } }\n");
+  ASSERT_EQ(s.objects.size(), 3u);
+  const scene::Finish& a = *s.objects[0]->texture->finish;
+  EXPECT_DOUBLE_EQ(a.diffuse, 0.9);
+  EXPECT_DOUBLE_EQ(a.phong, 1);
+  const scene::Finish& b = *s.objects[1]->texture->finish;
+  EXPECT_DOUBLE_EQ(b.diffuse, 0.9);
+  EXPECT_DOUBLE_EQ(b.specular, 0.5);
+  // A declared finish starts from #default's too (measured: povray draws it with diffuse 0.9).
+  EXPECT_DOUBLE_EQ(s.objects[2]->texture->finish->diffuse, 0.9);
+}
+
 }  // namespace
 }  // namespace strale::sdl::test
