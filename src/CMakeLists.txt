@@ -1,6 +1,7 @@
 # Each part is its own library; a folder joins the build by having a CMakeLists.txt.
 # Order matters only in that a library must be added before one that links it.
 set(STRALE_PARTS
+  util
   math
   geometry/curves
   geometry/mesh

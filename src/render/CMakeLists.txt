@@ -2,5 +2,5 @@
 add_library(strale_render STATIC atmosphere.cpp build.cpp build_surfaces.cpp camera.cpp tracer.cpp render.cpp
                              geometry_queries.cpp pigment_functions.cpp)
 target_link_libraries(strale_render PUBLIC strale_accel strale_shading strale_shapes strale_scene
-                      strale_image strale_options PRIVATE strale_functions_internal strale_curves strale_mesh strale_meshio
+                      strale_image strale_options PRIVATE strale_util strale_functions_internal strale_curves strale_mesh strale_meshio
                       Threads::Threads)

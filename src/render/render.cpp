@@ -13,6 +13,7 @@
 #include "render/gamma.h"
 #include "render/sampling.h"
 #include "render/tracer.h"
+#include "util/big_stack.h"
 
 namespace strale::render {
 
@@ -45,8 +46,9 @@ void parallel_rows(const Region& r, int threads, const RenderScene& scene,
     worker(0);
     return;
   }
-  std::vector<std::thread> pool;
-  for (int i = 0; i < threads; ++i) pool.emplace_back(worker, i);
+  // Big stacks: tracing recurses once per level of CSG nesting, which scenes choose.
+  std::vector<util::BigStackThread> pool;
+  for (int i = 0; i < threads; ++i) pool.emplace_back([&worker, i] { worker(i); });
   for (auto& t : pool) t.join();
 }
 

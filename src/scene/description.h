@@ -159,12 +159,25 @@ struct Polygon { std::vector<Vec3> points; };
 
 struct Object;
 using ObjectPtr = std::shared_ptr<const Object>;
+
+// A list of objects (CSG children, clipped_by, bounded_by) that is destroyed without recursion:
+// a union built 100,000 deep in a #while loop would otherwise overflow the stack on the way
+// down its chain of destructors.
+struct ObjectList : std::vector<ObjectPtr> {
+  using std::vector<ObjectPtr>::vector;
+  ObjectList() = default;
+  ObjectList(const ObjectList&) = default;
+  ObjectList(ObjectList&&) noexcept = default;
+  ObjectList& operator=(const ObjectList&) = default;
+  ObjectList& operator=(ObjectList&&) noexcept = default;
+  ~ObjectList();
+};
 struct Light;
 
 enum class CsgKind { Union, Merge, Intersection, Difference };
 struct Csg {
   CsgKind kind = CsgKind::Union;
-  std::vector<ObjectPtr> children;
+  ObjectList children;
   // Light sources written inside this CSG, in its object space (the SDL also lists them, with
   // every enclosing transform applied, in Scene::lights; keep these for light groups later).
   std::vector<std::shared_ptr<const Light>> lights;
@@ -279,12 +292,37 @@ struct Object {
   // clipped_by { }: only the part of this surface inside all of these is kept. bounded_by { }:
   // a bounding hint (never changes the picture). Both are in this object's space, so the
   // object's transform applies to them too.
-  std::vector<ObjectPtr> clipped_by;
-  std::vector<ObjectPtr> bounded_by;
+  ObjectList clipped_by;
+  ObjectList bounded_by;
   std::shared_ptr<const ObjectPhotons> photons;  // photons { } (null: not given)
   std::optional<double> radiosity_importance;     // radiosity { importance f }
   SourceLocation where;
+  // Levels of objects in this tree (1: no CSG children, clip or bound objects), which the
+  // language bounds so that every walk over the tree has a known depth.
+  int depth = 1;
 };
+
+// Takes the lists of every object only this list holds before that object goes, so each
+// destructor finds its own lists empty: the depth of the tree never reaches the stack.
+inline ObjectList::~ObjectList() {
+  if (empty()) return;
+  std::vector<ObjectPtr> pending(std::make_move_iterator(begin()), std::make_move_iterator(end()));
+  clear();
+  while (!pending.empty()) {
+    ObjectPtr p = std::move(pending.back());
+    pending.pop_back();
+    if (p.use_count() != 1) continue;  // shared: only a count goes down
+    // The last owner may dismantle it: objects are made non-const and shared as const.
+    auto& o = const_cast<Object&>(*p);
+    auto take = [&](ObjectList& l) {
+      for (auto& c : l) pending.push_back(std::move(c));
+      l.clear();
+    };
+    if (auto* c = std::get_if<Csg>(&o.shape)) take(c->children);
+    take(o.clipped_by);
+    take(o.bounded_by);
+  }
+}
 
 // ---------------------------------------------------------------- lights, camera, settings
 
@@ -389,6 +427,9 @@ struct Scene {
   std::vector<MediaPtr> media;
   Stats stats;
   std::vector<std::string> unsupported;  // "what at file:line:column", for render-time warnings
+  // Every file the scene read besides itself (includes, images, meshes, #fopen reads), so the
+  // caller can refuse to write its image over one.
+  std::vector<std::string> files_read;
 };
 
 }  // namespace strale::scene

@@ -8,6 +8,7 @@ add_library(strale_sdl STATIC
   density.cpp
   directives.cpp
   expression.cpp
+  finite_check.cpp
   file_io.cpp
   function_compiler.cpp
   implicit_bounds.cpp

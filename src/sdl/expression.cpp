@@ -158,6 +158,18 @@ struct Evaluator {
       Token operand = in.peek();  // a wrong operand is reported where it starts, as POV-Ray
       Value r = need_numeric((this->*next_level)(), operand, name);
       promote(l, r);
+      if (m2 && s2 == Sym::Slash) {
+        // POV-Ray warns and goes on with an infinite quotient (0/0 too, measured), so a nan
+        // never starts here unannounced.
+        bool zero = false;
+        for (int i = 0; i < l.dim; ++i)
+          if (r.v[i] == 0) {
+            zero = true;
+            l.v[i] = l.v[i] < 0 ? -HUGE_VAL : HUGE_VAL;
+            r.v[i] = 1;
+          }
+        if (zero) in.warn(t, "divide by zero");
+      }
       for (int i = 0; i < l.dim; ++i) l.v[i] = op(m1, l.v[i], r.v[i]);
     }
   }

@@ -2,6 +2,7 @@
 // model, so directives may appear between any two tokens), and the parsers of every scene item.
 #pragma once
 
+#include <algorithm>
 #include <deque>
 #include <functional>
 #include <memory>
@@ -88,6 +89,9 @@ class Interpreter {
   [[noreturn]] void fail_unclosed(const Token& open) const;
   [[noreturn]] void not_supported(const Token& t, const std::string& what) const;
   void warn(const Token& t, const std::string& msg) const;
+  // A complete object: bounds its depth, drops it (with a warning) if its numbers are not finite.
+  void finish_object(const Token& kw, scene::Object& o);
+  static constexpr int kMaxObjectDepth = 20000;  // as deep as the parser's own nesting
   scene::SourceLocation where(const Token& t) const;
   const std::string& ident_name(const Token& t) const { return interner_.name(t.index); }
   const std::string& string_of(const Token& t) const {
@@ -247,6 +251,13 @@ class Interpreter {
   scene::Scene scene_;
   std::string scene_dir_;
   std::unordered_set<const scene::Object*> unsplit_;
+  // Every file found for reading (includes, data files, #fopen reads): Scene::files_read.
+  mutable std::vector<std::string> files_read_;
+  const std::string& note_read(const std::string& path) const {
+    if (std::find(files_read_.begin(), files_read_.end(), path) == files_read_.end())
+      files_read_.push_back(path);
+    return path;
+  }
   std::vector<scene::ObjectPtr> keep_alive_;
   struct OpenFile {
     std::string path;

@@ -1,6 +1,7 @@
 // Shapes, CSG, object { } and the object modifiers.
 #include <cmath>
 
+#include "sdl/finite_check.h"
 #include "sdl/interpreter.h"
 #include "sdl/pattern_grammar.h"
 #include "sdl/photons.h"
@@ -85,10 +86,37 @@ Value parse_light_group(Interpreter& in, const Token& kw, std::shared_ptr<scene:
     }
   }
   o->shape = std::move(c);
+  in.finish_object(kw, *o);
   return Value::of(ValueType::Object, scene::ObjectPtr(o));
 }
 
 }  // namespace
+
+// Every object passes here when it is complete: its depth is bounded (the creation step, the
+// tracer and the destructor walk it recursively) and one with a nan or inf in its numbers is
+// left out with a warning, as POV-Ray does, instead of filling the image.
+void Interpreter::finish_object(const Token& kw, scene::Object& o) {
+  int depth = 0;
+  auto deepest = [&](const scene::ObjectList& list) {
+    for (const auto& c : list) depth = std::max(depth, c->depth);
+  };
+  if (const auto* c = std::get_if<scene::Csg>(&o.shape)) deepest(c->children);
+  deepest(o.clipped_by);
+  deepest(o.bounded_by);
+  o.depth = depth + 1;
+  if (o.depth > kMaxObjectDepth)
+    fail(kw, "objects nested too deep (more than " + std::to_string(kMaxObjectDepth) +
+                 " levels of CSG, clipped_by and bounded_by)");
+  if (auto part = non_finite_part(o)) {
+    std::string what = kw.kind == Tok::Keyword ? std::string(keyword_name(kw.kw())) : "object";
+    warn(kw, "this " + what + " has a " + *part +
+                 " that is not a finite number (nan or inf); it is left out of the scene");
+    o.shape = scene::Csg{};
+    o.clipped_by.clear();
+    o.bounded_by.clear();
+    o.depth = 1;
+  }
+}
 
 bool Interpreter::is_object_start(const Token& t) {
   if (t.kind != Tok::Keyword) return is_mesh_file_start(t);
@@ -500,6 +528,7 @@ Value Interpreter::parse_object(const Token& kw) {
       fail(kw, "not an object");
   }
   parse_object_mods(*o, kw);
+  finish_object(kw, *o);
   if (unsplit_.count(o.get())) keep_alive_.push_back(o);  // the set holds its address
   return Value::of(ValueType::Object, scene::ObjectPtr(o));
 }
