@@ -77,7 +77,7 @@ std::string Interpreter::allowed_file(const Token& at, const std::string& name, 
                           : "read only below the scene's folder, the output folder and the "
                             "library paths") +
                    (write && options_.write_dir.empty() ? " (none is set)" : ""));
-    return p.string();
+    return write ? p.string() : note_read(p.string());
   }
   if (write)
     fail(at, "#fopen may not write '" + name +
@@ -219,6 +219,15 @@ void Interpreter::do_read(const Token& kw) {
   auto& f = handle_of(*this, name);
   if (f.writing) fail(name, "the file '" + f.path + "' was opened for writing");
   const std::string& s = f.data;
+  // End of data: POV-Ray closes the file and undefines its name; the variables not yet read
+  // keep their values.
+  auto close_at_end = [&] {
+    f.open = false;
+    undef(name.index);
+    while (!accept(Sym::RParen)) {
+      if (next().kind == Tok::End) fail(kw, "expected ')' to end #read");
+    }
+  };
   while (!accept(Sym::RParen)) {
     skip_optional_comma();
     Token var = next();
@@ -226,14 +235,7 @@ void Interpreter::do_read(const Token& kw) {
     if (var.kind != Tok::Ident)
       fail(var, "expected an identifier to read into, found " + describe(var));
     skip_separators(s, f.pos);
-    if (f.pos >= s.size()) {  // end of data: POV-Ray closes the file and undefines its name
-      f.open = false;
-      undef(name.index);
-      while (!accept(Sym::RParen)) {
-        if (next().kind == Tok::End) fail(kw, "expected ')' to end #read");
-      }
-      return;
-    }
+    if (f.pos >= s.size()) return close_at_end();
     Value v;
     if (s[f.pos] == '"') {
       size_t end = s.find('"', f.pos + 1);
@@ -271,6 +273,11 @@ void Interpreter::do_read(const Token& kw) {
       v = Value::number(d);
     }
     declare(var.index, v, false);
+    // POV-Ray looks past the blanks after each value: when only blanks are left, the file ends
+    // here, so the usual #while (defined(F)) loop stops after the last value (a trailing comma
+    // is data, and gives one read more).
+    while (f.pos < s.size() && std::isspace(static_cast<unsigned char>(s[f.pos]))) ++f.pos;
+    if (f.pos >= s.size()) return close_at_end();
   }
 }
 

@@ -310,6 +310,15 @@ class Lexer {
 }  // namespace
 
 LexedFile lex(std::string_view text, int file_index, Interner& interner) {
+  // Old Mac files end lines with a lone CR: made LF here, so that lines count as the editor
+  // shows them (CRLF is left alone; its CR is a blank).
+  if (text.find('\r') != std::string_view::npos) {
+    std::string unix_lines(text);
+    for (size_t i = 0; i < unix_lines.size(); ++i)
+      if (unix_lines[i] == '\r' && (i + 1 == unix_lines.size() || unix_lines[i + 1] != '\n'))
+        unix_lines[i] = '\n';
+    return Lexer(unix_lines, file_index, interner).run();
+  }
   return Lexer(text, file_index, interner).run();
 }
 

@@ -119,6 +119,7 @@ scene::Scene Interpreter::run(const std::string& text, const std::string& displa
     if (t.kind == Tok::End) break;
     parse_top_level(t);
   }
+  scene_.files_read = std::move(files_read_);
   return std::move(scene_);
 }
 

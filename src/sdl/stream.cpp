@@ -279,12 +279,12 @@ std::string Interpreter::find_include(const std::string& name, int from_file,
   for (const auto& d : dirs) {
     fs::path base = d.empty() ? fs::path(name) : fs::path(d) / name;
     std::error_code ec;
-    if (fs::is_regular_file(base, ec)) return base.lexically_normal().string();
+    if (fs::is_regular_file(base, ec)) return note_read(base.lexically_normal().string());
     if (!has_ext) {
       for (const char* ext : {".inc", ".pov"}) {
         fs::path p = base;
         p += ext;
-        if (fs::is_regular_file(p, ec)) return p.lexically_normal().string();
+        if (fs::is_regular_file(p, ec)) return note_read(p.lexically_normal().string());
       }
     }
   }

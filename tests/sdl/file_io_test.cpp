@@ -95,7 +95,27 @@ TEST_F(FileIo, EndOfFileUndefinesTheHandle) {
       "#while (defined(F)) #read (F, X) #if (defined(F)) #declare Sum = Sum + X; #end #end\n"
       "#debug str(Sum, 0, 0)",
       "io.pov", opts(&dbg));
-  EXPECT_EQ(dbg, "6");
+  EXPECT_EQ(dbg, "3");  // POV-Ray 3.7: reading the 3 reaches the end, so F is gone at the #if
+}
+
+// The usual loop reads each value once (issue 12: it gave 1, 2, 3, 3). Measured with POV-Ray
+// 3.7: blanks after the last value end the file; a trailing comma is one read more, which
+// leaves the variable as it was; with two variables, the end stops the #read after the first.
+TEST_F(FileIo, TheUsualReadLoopSeesEachValueOnce) {
+  auto loop = [&](const std::string& data, const std::string& vars) {
+    std::ofstream(dir / "out" / "d.txt", std::ios::binary) << data;
+    std::string dbg;
+    parse_string("#fopen F \"d.txt\" read\n#declare B = 0;\n"
+                 "#while (defined(F)) #read (F, " + vars + ") #debug str(A, 0, 0) "
+                 "#debug str(B, 0, 0) #end\n",
+                 "io.pov", opts(&dbg));
+    return dbg;
+  };
+  EXPECT_EQ(loop("1,2,3", "A"), "102030");
+  EXPECT_EQ(loop("1,2,3\n", "A"), "102030");
+  EXPECT_EQ(loop("1, 2, 3 \n\n", "A"), "102030");
+  EXPECT_EQ(loop("1,2,3,", "A"), "10203030");
+  EXPECT_EQ(loop("1,2,3", "A, B"), "1232");
 }
 
 TEST_F(FileIo, WritingOutsideTheOutputFolderIsRefused) {
