@@ -4,12 +4,17 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <csetjmp>
 #include <cstdio>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <memory>
 #include <vector>
+
+#include "image/source_image.h"
+#include "util/memory.h"
 
 namespace strale::image {
 namespace {
@@ -95,7 +100,24 @@ std::optional<std::string> write_stream(const Image& img, FILE* f, const WriteOp
                                        : write_ppm_stream(img, f, opt);
 }
 
+// The temporary file being written, for a signal handler: a fixed buffer (no allocation to
+// read it) and a flag set only while the name is whole.
+char pending_name[4096];
+volatile std::sig_atomic_t pending = 0;
+
+// Marks `tmp` as being written for as long as it lives; names too long to keep are not marked.
+struct PendingTemporary {
+  explicit PendingTemporary(const std::string& tmp) {
+    if (tmp.size() >= sizeof pending_name) return;
+    std::memcpy(pending_name, tmp.c_str(), tmp.size() + 1);
+    pending = 1;
+  }
+  ~PendingTemporary() { pending = 0; }
+};
+
 }  // namespace
+
+const char* temporary_being_written() { return pending ? pending_name : nullptr; }
 
 std::optional<std::string> write_image(const Image& img, const std::string& path,
                                        const WriteOptions& opt) {
@@ -107,6 +129,7 @@ std::optional<std::string> write_image(const Image& img, const std::string& path
   }
   // A temporary name in the same folder, so the final rename is atomic.
   std::string tmp = path + ".tmp" + std::to_string(::getpid());
+  PendingTemporary mark(tmp);
   {
     std::unique_ptr<FILE, FileCloser> f(std::fopen(tmp.c_str(), "wb"));
     if (!f) return "cannot write '" + path + "': " + std::strerror(errno);
@@ -132,55 +155,23 @@ std::optional<std::string> write_image(const Image& img, const std::string& path
 }
 
 std::optional<std::string> read_png(const std::string& path, Image& out) {
-  std::unique_ptr<FILE, FileCloser> f(std::fopen(path.c_str(), "rb"));
-  if (!f) return "cannot open '" + path + "': " + std::strerror(errno);
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, png_error_quiet, png_warning_quiet);
-  if (!png) return "cannot initialise libpng";
-  png_infop info = png_create_info_struct(png);
-  if (!info) {
-    png_destroy_read_struct(&png, nullptr, nullptr);
-    return "cannot initialise libpng";
-  }
-  std::vector<unsigned char> data;
-  std::vector<png_bytep> rows;
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_read_struct(&png, &info, nullptr);
-    return "'" + path + "' is not a readable PNG file";
-  }
-  png_init_io(png, f.get());
-  png_read_info(png, info);
-  // Normalise every colour type to RGBA at the file's bit depth (8 or 16).
-  png_set_expand(png);
-  png_set_gray_to_rgb(png);
-  png_set_add_alpha(png, 0xffff, PNG_FILLER_AFTER);
-  png_set_palette_to_rgb(png);
-  if (png_get_bit_depth(png, info) == 16) png_set_swap(png);  // host-order 16-bit on little-endian
-  png_read_update_info(png, info);
-  const int w = int(png_get_image_width(png, info));
-  const int h = int(png_get_image_height(png, info));
-  const int depth = png_get_bit_depth(png, info);
-  const size_t stride = png_get_rowbytes(png, info);
-  data.resize(stride * h);
-  rows.resize(h);
-  for (int y = 0; y < h; ++y) rows[y] = data.data() + stride * y;
-  png_read_image(png, rows.data());
-  png_read_end(png, nullptr);
-  png_destroy_read_struct(&png, &info, nullptr);
-
-  out = Image(w, h);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      float c[4];
-      for (int k = 0; k < 4; ++k) {
-        if (depth == 16) {
-          uint16_t v;
-          std::memcpy(&v, rows[y] + (size_t(x) * 4 + k) * 2, 2);
-          c[k] = v / 65535.0f;
-        } else {
-          c[k] = rows[y][size_t(x) * 4 + k] / 255.0f;
-        }
-      }
-      out.at(x, y) = {c[0], c[1], c[2], c[3]};
+  SourceImage src;
+  if (auto err = read_png_source(path, src)) return err;
+  const std::uint64_t need = std::uint64_t(src.width) * std::uint64_t(src.height) * sizeof(Rgba);
+  if (auto msg = util::too_big(need, "the " + std::to_string(src.width) + "x" +
+                                         std::to_string(src.height) + " image '" + path +
+                                         "' as RGBA floats"))
+    return msg;
+  out = Image(src.width, src.height);
+  const float scale = 1.0f / float(src.max_value());
+  const bool grey = src.channels < 3;
+  for (int y = 0; y < src.height; ++y)
+    for (int x = 0; x < src.width; ++x) {
+      float r = float(src.sample(x, y, 0)) * scale;
+      float g = grey ? r : float(src.sample(x, y, 1)) * scale;
+      float b = grey ? r : float(src.sample(x, y, 2)) * scale;
+      float a = src.has_alpha() ? float(src.sample(x, y, src.channels - 1)) * scale : 1.0f;
+      out.at(x, y) = {r, g, b, a};
     }
   return std::nullopt;
 }

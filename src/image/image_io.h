@@ -21,6 +21,10 @@ struct WriteOptions {
   double gamma = 2.2;
 };
 
+// The temporary file write_image is writing now (it renames it when done), or null: a signal
+// handler removes it so an interrupted write leaves nothing behind. Async-signal-safe.
+const char* temporary_being_written();
+
 // Returns an error message, or nothing on success. path "-" writes to standard output.
 std::optional<std::string> write_image(const Image& img, const std::string& path,
                                        const WriteOptions& opt);

@@ -64,27 +64,21 @@ std::shared_ptr<const ImageTexture> ImageTexture::load(const scene::ImageMap& ma
   if (map.format != "png" && map.format != "sys")
     throw std::runtime_error(map.where.str() + ": image_map: " + map.format +
                              " files are not read yet (PNG only)");
-  image::Image img;
-  if (auto err = image::read_png(map.file, img))
-    throw std::runtime_error(map.where.str() + ": image_map: " + *err);
   auto tex = std::make_shared<ImageTexture>();
-  tex->width_ = img.width();
-  tex->height_ = img.height();
-  if (tex->width_ <= 0 || tex->height_ <= 0)
-    throw std::runtime_error(map.where.str() + ": image_map: empty image " + map.file);
+  if (auto err = image::read_png_source(map.file, tex->pixels_))
+    throw std::runtime_error(map.where.str() + ": error: image_map: " + *err);
+  tex->width_ = tex->pixels_.width;
+  tex->height_ = tex->pixels_.height;
   double file_gamma = map.gamma ? *map.gamma : png_file_gamma(map.file);
   auto decode = [&](double v) {
     if (!working_gamma) return v;
     double lin = file_gamma > 0 ? std::pow(v, file_gamma) : srgb_decode(v);
     return *working_gamma == 1 ? lin : std::pow(lin, 1 / *working_gamma);
   };
-  tex->pixels_.reserve(std::size_t(tex->width_) * tex->height_);
-  for (int y = 0; y < tex->height_; ++y)
-    for (int x = 0; x < tex->width_; ++x) {
-      const image::Rgba& p = img.at(x, y);
-      if (p.a < 1) tex->alpha_ = true;
-      tex->pixels_.push_back({decode(p.r), decode(p.g), decode(p.b), 0, 1 - double(p.a)});
-    }
+  const std::uint32_t top = tex->pixels_.max_value();
+  tex->decoded_.resize(top + 1);
+  for (std::uint32_t i = 0; i <= top; ++i)
+    tex->decoded_[i] = decode(double(float(i) / float(top)));
   cache[key] = tex;
   return tex;
 }
@@ -94,7 +88,15 @@ scene::Color ImageTexture::texel(int x, int y) const {
   y %= height_;
   if (x < 0) x += width_;
   if (y < 0) y += height_;
-  return pixels_[std::size_t(y) * width_ + x];
+  const image::SourceImage& p = pixels_;
+  const double r = decoded_[p.sample(x, y, 0)];
+  const bool grey = p.channels < 3;
+  const double g = grey ? r : decoded_[p.sample(x, y, 1)];
+  const double b = grey ? r : decoded_[p.sample(x, y, 2)];
+  const double t = p.has_alpha() ? 1 - double(float(p.sample(x, y, p.channels - 1)) /
+                                              float(p.max_value()))
+                                 : 0;
+  return {r, g, b, 0, t};
 }
 
 scene::Color ImageTexture::lookup(double u, double v, int interpolate) const {

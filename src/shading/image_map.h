@@ -1,4 +1,5 @@
-// image_map { } pigments: a bitmap decoded to the scene's working colour space once, looked up
+// image_map { } pigments: a bitmap kept as the file stores it, decoded to the scene's working
+// colour space through a table as it is looked up
 // over the unit square as POV-Ray 3.7 does (column floor(u * width), row from the top, bilinear
 // between pixel centres for interpolate 2).
 #pragma once
@@ -8,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "image/source_image.h"
 #include "math/vec.h"
 #include "scene/color.h"
 #include "scene/description.h"
@@ -32,8 +34,10 @@ class ImageTexture {
   scene::Color texel(int x, int y) const;
 
   int width_ = 0, height_ = 0;
-  bool alpha_ = false;
-  std::vector<scene::Color> pixels_;  // row 0 at the top; t = 1 - alpha
+  // The file's samples at their own depth and channel count (memory as the file has it), and
+  // what each colour sample value decodes to; alpha is linear, t = 1 - alpha.
+  image::SourceImage pixels_;
+  std::vector<double> decoded_;  // indexed by sample value: 256 or 65536 entries
 };
 
 // The unit-square coordinates an image map shows at pattern-space point p for its map_type;
