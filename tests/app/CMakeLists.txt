@@ -4,7 +4,7 @@ gtest_discover_tests(app_test)
 
 # End-to-end tests of the executable; they exist once the language and renderer are built.
 if(TARGET strale)
-  add_executable(cli_test cli_test.cpp)
+  add_executable(cli_test cli_test.cpp reliability_test.cpp)
   target_link_libraries(cli_test PRIVATE GTest::gtest_main)
   target_compile_definitions(cli_test PRIVATE
     STRALE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "app/strale/options.h"
+#include "app/strale/progress.h"
 
 using namespace strale::app;
 namespace fs = std::filesystem;
@@ -141,4 +142,70 @@ TEST(Options, UnrestrictedFilesSwitch) {
   EXPECT_FALSE(parse({"scene.pov"}).unrestricted_files);
   EXPECT_TRUE(parse({"scene.pov", "--unrestricted-files"}).unrestricted_files);
   EXPECT_THROW(parse({"scene.pov", "--unrestricted-file"}), OptionError);
+}
+
+// Issue 12: +O names keep the format's extension, as POV-Ray 3.7 adds it, so the image never
+// replaces the scene or an INI file.
+TEST(Options, OutputNamesGetTheFormatsExtension) {
+  EXPECT_EQ(output_path(parse({"Ex3.pov", "+OEx3.pov"})), "Ex3.pov.png");
+  EXPECT_EQ(output_path(parse({"Ex3.pov", "+Orender.ini"})), "render.ini.png");
+  EXPECT_EQ(output_path(parse({"Ex3.pov", "+Oa.png", "+FP"})), "a.png.ppm");
+  EXPECT_EQ(output_path(parse({"Ex3.pov", "+Oa.png"})), "a.png");
+  EXPECT_EQ(output_path(parse({"Ex3.pov", "+OA.PNG"})), "A.PNG");
+}
+
+TEST(Options, OutOfRangeAntialiasAndJitterAreRefused) {
+  for (const char* bad : {"+A5", "+A-1", "+J-5", "+J2"})
+    EXPECT_THROW(parse({"s.pov", bad}), OptionError) << bad;
+  EXPECT_DOUBLE_EQ(parse({"s.pov", "+A3"}).aa_threshold, 3.0);
+  EXPECT_DOUBLE_EQ(parse({"s.pov", "+J0.5"}).jitter_amount, 0.5);
+  EXPECT_THROW(parse({"s.pov", "Antialias_Threshold=-0.1"}), OptionError);
+}
+
+TEST(Options, ASwitchValueAfterASpaceIsNotTheScene) {
+  try {
+    parse({"s.pov", "+A", "0.3"});
+    FAIL();
+  } catch (const OptionError& e) {
+    EXPECT_NE(std::string(e.what()).find("'0.3' is not a scene file"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(Options, AMissingIniSectionWarnsAndCrOnlyLinesCount) {
+  fs::path dir = fs::temp_directory_path() / "strale_ini_section_test";
+  fs::create_directories(dir);
+  fs::path ini = dir / "r.ini";
+  std::ofstream(ini, std::ios::binary) << "[A]\rWidth=16\r[B]\rHeight=tall\r";
+  Options o = parse({ini.string() + "[C]"});
+  ASSERT_EQ(o.warnings.size(), 1u);
+  EXPECT_EQ(o.warnings[0], ini.string() + ": warning: no section [C] in this INI file, so "
+                                          "nothing was read from it");
+  EXPECT_EQ(o.width, 800);
+  EXPECT_EQ(parse({ini.string() + "[A]"}).width, 16);
+  try {
+    parse({ini.string() + "[B]"});
+    FAIL();
+  } catch (const OptionError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(ini.string() + ":4:1: error:", 0), 0u) << e.what();
+  }
+  EXPECT_EQ(o.ini_files, std::vector<std::string>{ini.string()});
+  fs::remove_all(dir);
+}
+
+// Anti-aliasing renders the rows twice: the line says which pass, never "6000 of 6000 rows" for
+// a 3000-row image.
+TEST(Progress, NamesThePassNotADoubledRowCount) {
+  char buf[512] = {};
+  std::FILE* f = fmemopen(buf, sizeof buf - 1, "w");
+  ASSERT_NE(f, nullptr);
+  {
+    Progress p(f, 3000);
+    p.update(6000, 6000);
+    p.finish();
+  }
+  std::fclose(f);
+  std::string text(buf);
+  EXPECT_NE(text.find("Rendering: 3000 of 3000 rows, pass 2 of 2 (100%)"), std::string::npos)
+      << text;
 }

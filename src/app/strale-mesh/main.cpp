@@ -2,7 +2,9 @@
 //
 // The operations form a little command language whose order matters, so argv is scanned in
 // order here rather than handed to an option parser that would group options by name.
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <iostream>
 #include <optional>
@@ -14,6 +16,7 @@
 #include "geometry/mesh/operations.h"
 #include "geometry/mesh/primitives.h"
 #include "geometry/mesh/subdivide.h"
+#include "util/memory.h"
 #include "geometry/meshio/meshio.h"
 
 namespace {
@@ -191,6 +194,14 @@ int run(int argc, char** argv) {
       const double levels = number(arg(op), op);
       if (levels < 0 || levels > 8 || levels != std::floor(levels))
         throw UsageError("--subdivide: levels must be a whole number from 0 to 8");
+      // Each level makes about four faces of one; what cannot fit is refused before the work.
+      const double faces = double(st.mesh.num_faces()) * std::pow(4.0, levels);
+      const double kBytesPerFace = 120;  // half-edges, positions and selection, measured
+      if (auto msg = util::too_big(std::uint64_t(std::min(faces * kBytesPerFace, 1.8e19)),
+                                   std::to_string(int(levels)) + " levels of subdivision (" +
+                                       std::to_string((long long)std::min(faces, 9e18)) +
+                                       " faces)"))
+        throw UsageError("--subdivide: " + *msg);
       for (int l = 0; l < int(levels); ++l) {
         mesh::Selection s = subdivided_selection(st.mesh, st.selection, st.subdiv.scheme);
         st.mesh = mesh::subdivide_once(st.mesh, st.subdiv);
@@ -214,7 +225,9 @@ int run(int argc, char** argv) {
     } else if (op == "--flip") {
       st.mesh = mesh::flip(st.mesh);
     } else if (op == "--weld") {
-      st.mesh = mesh::weld(st.mesh, number(arg(op), op));
+      const double tolerance = number(arg(op), op);
+      if (tolerance < 0) throw UsageError("--weld: the tolerance cannot be negative");
+      st.mesh = mesh::weld(st.mesh, tolerance);
       st.selection.assign(st.mesh.num_faces(), 0);
     } else if (op == "--stats") {
       print_stats(st.mesh);

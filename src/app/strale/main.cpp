@@ -2,6 +2,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -10,6 +12,7 @@
 #include <thread>
 
 #include "app/strale/options.h"
+#include "app/strale/output_guard.h"
 #include "app/strale/progress.h"
 #include "app/strale/statistics.h"
 #include "image/image_io.h"
@@ -17,6 +20,8 @@
 #include "render/pigment_functions.h"
 #include "render/render.h"
 #include "sdl/parse.h"
+#include "util/big_stack.h"
+#include "util/memory.h"
 
 namespace fs = std::filesystem;
 using namespace strale;
@@ -37,6 +42,35 @@ std::vector<std::string> own_include_dirs(const char* argv0) {
   return dirs;
 }
 
+// What the run is doing, for the interrupt message.
+volatile std::sig_atomic_t stage = 0;
+constexpr const char* kStageText[] = {
+    "\nstrale: interrupted while starting; no image was written\n",
+    "\nstrale: interrupted while parsing; no image was written\n",
+    "\nstrale: interrupted while rendering; no image was written\n",
+    "\nstrale: interrupted while writing the image; no image was written\n"};
+enum Stage { kStarting, kParsing, kRendering, kWriting };
+
+// SIGINT/SIGTERM: remove a half-written image, say so, and die of the signal as before.
+extern "C" void on_interrupt(int sig) {
+  if (const char* tmp = image::temporary_being_written()) ::unlink(tmp);
+  const char* msg = kStageText[stage];
+  size_t n = 0;
+  while (msg[n]) ++n;
+  ssize_t ignored = ::write(2, msg, n);
+  (void)ignored;
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
+// A message from a library that already starts "file:line:column: error:" is printed as it is.
+void print_error(const std::string& what) {
+  if (what.find(": error: ") != std::string::npos)
+    std::fprintf(stderr, "%s\n", what.c_str());
+  else
+    std::fprintf(stderr, "strale: error: %s\n", what.c_str());
+}
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -55,9 +89,37 @@ int run(int argc, char** argv) {
     std::fprintf(stderr, "strale: error: no scene file given (try: strale +IEx3.pov +W512 +H512)\n");
     return 2;
   }
+  for (const auto& w : opt.warnings) std::fprintf(stderr, "%s\n", w.c_str());
   if (!fs::exists(opt.input)) {
     std::fprintf(stderr, "strale: error: cannot open scene file '%s'\n", opt.input.c_str());
     return 1;
+  }
+  if (fs::is_directory(opt.input)) {
+    std::fprintf(stderr, "strale: error: '%s' is a folder, not a scene file\n",
+                 opt.input.c_str());
+    return 1;
+  }
+  // The image may not replace what the render reads; and a folder that cannot take it is
+  // reported now, not after the render.
+  const std::string out_path = app::output_path(opt);
+  auto refuse_output = [&](const std::vector<std::string>& inputs) {
+    if (!opt.output_to_file) return false;
+    if (auto hit = app::output_overwrites(out_path, inputs)) {
+      std::fprintf(stderr, "strale: error: the output '%s' would replace '%s', which the render "
+                           "reads (name another with +O)\n", out_path.c_str(), hit->c_str());
+      return true;
+    }
+    return false;
+  };
+  std::vector<std::string> inputs = opt.ini_files;
+  inputs.push_back(opt.input);
+  if (refuse_output(inputs)) return 1;
+  if (opt.output_to_file) {
+    if (auto problem = app::output_folder_problem(out_path)) {
+      std::fprintf(stderr, "strale: error: cannot write the image '%s': %s\n", out_path.c_str(),
+                   problem->c_str());
+      return 1;
+    }
   }
   if (opt.display) {
     std::fprintf(stderr, "strale: note: +D asks for a preview window; %s, so the image goes to the "
@@ -69,6 +131,15 @@ int run(int argc, char** argv) {
   if (region.first_row >= region.end_row || region.first_col >= region.end_col) {
     std::fprintf(stderr, "strale: error: the sub-region (+SR/+ER/+SC/+EC) contains no pixels\n");
     return 2;
+  }
+
+  // The frame buffer is RGBA floats; a size that cannot fit is refused before the parse.
+  if (auto msg = util::too_big(std::uint64_t(opt.width) * std::uint64_t(opt.height) *
+                                   sizeof(image::Rgba),
+                               "a " + std::to_string(opt.width) + "x" +
+                                   std::to_string(opt.height) + " image")) {
+    std::fprintf(stderr, "strale: error: %s\n", msg->c_str());
+    return 1;
   }
 
   // The #debug stream goes to the console and/or a file (+GD<file>), as POV-Ray's does.
@@ -103,6 +174,7 @@ int run(int argc, char** argv) {
 
   auto t_parse = std::chrono::steady_clock::now();
   scene::Scene scene;
+  stage = kParsing;
   try {
     scene = sdl::parse_file(opt.input, popt);
   } catch (const sdl::ParseError& e) {
@@ -111,6 +183,7 @@ int run(int argc, char** argv) {
     return 1;
   }
   const double parse_seconds = seconds_since(t_parse);
+  if (refuse_output(scene.files_read)) return 1;
 
   std::FILE* stats_out = opt.parse_only ? stdout : stderr;
   app::print_parser_statistics(stats_out, scene.stats, parse_seconds);
@@ -134,11 +207,12 @@ int run(int argc, char** argv) {
   ropt.file_gamma = opt.file_gamma;
   ropt.output_alpha = opt.output_alpha;
   ropt.warning = [](const std::string& text) { std::fprintf(stderr, "%s\n", text.c_str()); };
-  app::Progress progress(stderr);
+  app::Progress progress(stderr, region.end_row - region.first_row);
   ropt.progress = [&](int done, int total) { progress.update(done, total); };
 
   const int threads = opt.threads > 0 ? opt.threads
                                       : int(std::max(1u, std::thread::hardware_concurrency()));
+  stage = kRendering;
   auto t_render = std::chrono::steady_clock::now();
   render::RenderStats rstats;
   image::Image img = render::render(scene, ropt, &rstats);
@@ -147,7 +221,8 @@ int run(int argc, char** argv) {
   app::print_render_statistics(stderr, opt.width, opt.height, rstats, render_seconds, threads);
 
   if (opt.output_to_file) {
-    std::string out = app::output_path(opt);
+    stage = kWriting;
+    const std::string& out = out_path;
     image::WriteOptions wopt;
     wopt.format = opt.format == app::OutputFormat::Png ? image::FileFormat::Png
                                                       : image::FileFormat::Ppm;
@@ -159,7 +234,7 @@ int run(int argc, char** argv) {
       wopt.gamma = *opt.file_gamma;
     }
     if (auto err = image::write_image(img, out, wopt)) {
-      std::fprintf(stderr, "strale: error: %s\n", err->c_str());
+      print_error(*err);
       return 1;
     }
     if (out != "-") std::fprintf(stderr, "Wrote %s\n", out.c_str());
@@ -171,7 +246,13 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   try {
-    return run(argc, argv);
+    // Parse, build, render and the scene's destruction all walk trees as deep as the scene
+    // nests its objects: they run on a big stack.
+    std::signal(SIGINT, on_interrupt);
+    std::signal(SIGTERM, on_interrupt);
+    int rc = 1;
+    util::run_with_stack([&] { rc = run(argc, argv); });
+    return rc;
   } catch (const app::OptionError& e) {
     std::fprintf(stderr, "strale: %s\n", e.what());
     return 2;
@@ -179,7 +260,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "strale: error: out of memory\n");
     return 1;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "strale: error: %s\n", e.what());
+    print_error(e.what());
     return 1;
   }
 }

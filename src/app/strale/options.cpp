@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 namespace strale::app {
 namespace {
@@ -42,6 +43,21 @@ int parse_int(const std::string& text, const std::string& what, const std::strin
     fail(where, what + " needs a whole number from " + std::to_string(lo) + " to " +
                     std::to_string(hi) + ", got '" + text + "'");
   return int(v);
+}
+
+// An anti-aliasing threshold is a colour difference (the sum over red, green and blue): from 0
+// (every pixel is supersampled) to 3 (none is); anything else is a typing mistake.
+double parse_threshold(const std::string& text, const std::string& what, const std::string& where) {
+  double v = parse_number(text, what, where);
+  if (v < 0 || v > 3) fail(where, what + " needs a colour difference from 0 to 3, got '" + text + "'");
+  return v;
+}
+
+// A jitter amount is a fraction of a sub-pixel: 0 (none) to 1 (a whole one).
+double parse_jitter(const std::string& text, const std::string& what, const std::string& where) {
+  double v = parse_number(text, what, where);
+  if (v < 0 || v > 1) fail(where, what + " needs an amount from 0 to 1, got '" + text + "'");
+  return v;
 }
 
 bool parse_bool(const std::string& text, const std::string& what, const std::string& where) {
@@ -110,12 +126,12 @@ void apply_switch(Options& opt, const std::string& sw, const std::string& where)
     opt.aa_method = parse_int(value_after(2), "+AM (sampling method)", where, 1, 2);
   } else if (starts("a")) {
     opt.antialias = on;
-    if (key.size() > 1) opt.aa_threshold = parse_number(value_after(1), "+A (threshold)", where);
+    if (key.size() > 1) opt.aa_threshold = parse_threshold(value_after(1), "+A (threshold)", where);
   } else if (starts("r")) {
     opt.aa_depth = parse_int(value_after(1), "+R (antialias depth)", where, 1, 9);
   } else if (starts("j")) {
     opt.jitter = on;
-    if (key.size() > 1) opt.jitter_amount = parse_number(value_after(1), "+J (jitter)", where);
+    if (key.size() > 1) opt.jitter_amount = parse_jitter(value_after(1), "+J (jitter)", where);
   } else if (starts("i")) {
     if (body.size() == 1) fail(where, "+I needs a file name, as in +IEx3.pov");
     opt.input = value_after(1);
@@ -181,11 +197,12 @@ void apply_ini_setting(Options& opt, const std::string& raw_key, const std::stri
   else if (key == "width") opt.width = parse_int(value, "Width", where, 1, 65535);
   else if (key == "height") opt.height = parse_int(value, "Height", where, 1, 65535);
   else if (key == "antialias") opt.antialias = flag("Antialias");
-  else if (key == "antialias_threshold") opt.aa_threshold = num("Antialias_Threshold");
+  else if (key == "antialias_threshold")
+    opt.aa_threshold = parse_threshold(value, "Antialias_Threshold", where);
   else if (key == "sampling_method") opt.aa_method = parse_int(value, "Sampling_Method", where, 1, 2);
   else if (key == "antialias_depth") opt.aa_depth = parse_int(value, "Antialias_Depth", where, 1, 9);
   else if (key == "jitter") opt.jitter = flag("Jitter");
-  else if (key == "jitter_amount") opt.jitter_amount = num("Jitter_Amount");
+  else if (key == "jitter_amount") opt.jitter_amount = parse_jitter(value, "Jitter_Amount", where);
   else if (key == "display") opt.display = flag("Display");
   else if (key == "verbose") opt.verbose = flag("Verbose");
   else if (key == "pause_when_done") opt.pause = flag("Pause_When_Done");
@@ -210,13 +227,22 @@ void apply_ini_setting(Options& opt, const std::string& raw_key, const std::stri
 }
 
 void apply_ini_file(Options& opt, const std::string& path, const std::string& section) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw OptionError(path + ": error: cannot open INI file");
+  opt.ini_files.push_back(path);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   std::string line;
   int line_no = 0;
   bool in_selected = section.empty();
-  bool seen_section = false;
-  while (std::getline(in, line)) {
+  bool found_section = section.empty();
+  // Lines end in LF, CRLF or a lone CR (old Mac files), so line numbers count all three.
+  size_t at = 0;
+  while (at < text.size()) {
+    size_t end = text.find_first_of("\r\n", at);
+    line = text.substr(at, end == std::string::npos ? std::string::npos : end - at);
+    at = end == std::string::npos ? text.size()
+         : (text[end] == '\r' && end + 1 < text.size() && text[end + 1] == '\n') ? end + 2
+                                                                                 : end + 1;
     ++line_no;
     if (line.find('\0') != std::string::npos)
       throw OptionError(path + ":" + std::to_string(line_no) + ":1: error: not a text INI file");
@@ -229,8 +255,8 @@ void apply_ini_file(Options& opt, const std::string& path, const std::string& se
       size_t close = t.find(']');
       if (close == std::string::npos) fail(where, "section name has no closing ']'");
       std::string name = lower(trim(t.substr(1, close - 1)));
-      seen_section = true;
       in_selected = section.empty() || name == lower(section);
+      found_section = found_section || in_selected;
       continue;
     }
     if (!in_selected) continue;
@@ -254,8 +280,9 @@ void apply_ini_file(Options& opt, const std::string& path, const std::string& se
       value = value.substr(0, sc);
     apply_ini_setting(opt, t.substr(0, eq), value, where);
   }
-  if (!section.empty() && !seen_section)
-    throw OptionError(path + ": error: no section [" + section + "] in this INI file");
+  if (!found_section)
+    opt.warnings.push_back(path + ": warning: no section [" + section +
+                           "] in this INI file, so nothing was read from it");
 }
 
 Options parse_command_line(const std::vector<std::string>& args) {
@@ -288,10 +315,16 @@ Options parse_command_line(const std::vector<std::string>& args) {
           section = a.substr(open + 1, a.size() - open - 2);
         }
       }
-      if (ends_with_ci(file, ".ini"))
+      if (ends_with_ci(file, ".ini")) {
         apply_ini_file(opt, file, section);
-      else
+      } else if (double v; !a.empty() && std::from_chars(a.data(), a.data() + a.size(), v).ptr ==
+                           a.data() + a.size()) {
+        // "+A 0.3": the number is the value of the switch before it, not a scene file.
+        fail(where, "'" + a + "' is not a scene file; a switch takes its value without a space, "
+                    "as in +A0.3");
+      } else {
         opt.input = a;
+      }
     }
   }
   return opt;
@@ -325,8 +358,9 @@ std::string output_path(const Options& opt) {
     const std::string& o = *opt.output;
     if (o == "-") return o;
     if (!o.empty() && (o.back() == '/' || fs::is_directory(o))) return (fs::path(o) / stem).string() + ext;
-    // POV-Ray adds the extension when the name has none.
-    if (fs::path(o).extension().empty()) return o + ext;
+    // POV-Ray adds the extension unless the name ends in it (case aside here), so a +O that
+    // names the scene or an INI file cannot replace it.
+    if (!ends_with_ci(o, ext)) return o + ext;
     return o;
   }
   return (scene.parent_path() / stem).string() + ext;

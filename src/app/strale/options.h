@@ -49,6 +49,8 @@ struct Options {
   bool unrestricted_files = false;        // --unrestricted-files: #fopen anywhere
   bool show_help = false;
   bool show_version = false;
+  std::vector<std::string> ini_files;     // every INI file read, so no output replaces one
+  std::vector<std::string> warnings;      // "where: warning: ..." lines for the caller to print
 };
 
 // An error in the command line or an INI file; what() is the whole message a person reads,
@@ -76,6 +78,8 @@ struct PixelRegion {
 PixelRegion resolve_region(const Options& opt);
 
 // The output file POV-Ray would write for these options (beside the scene, scene name + .png).
+// A +O name gets the format's extension unless it already ends in it, as POV-Ray does, so
+// +OEx3.pov writes Ex3.pov.png.
 std::string output_path(const Options& opt);
 
 std::string usage_text();

@@ -1,5 +1,6 @@
 #include "app/strale/progress.h"
 
+#include <algorithm>
 #include <string>
 
 namespace strale::app {
@@ -23,9 +24,14 @@ void Progress::update(int done, int total) {
   last_ = now;
   double elapsed = std::chrono::duration<double>(now - start_).count();
   double left = done > 0 ? elapsed * (total - done) / done : 0;
-  std::fprintf(out_, "\rRendering: %d of %d rows (%d%%), %s elapsed, %s left   ", done, total,
-               total > 0 ? int(100.0 * done / total) : 100, format_duration(elapsed).c_str(),
-               format_duration(left).c_str());
+  const int passes = std::max(1, (total + rows_ - 1) / rows_);
+  const int pass = std::clamp(done > 0 ? (done - 1) / rows_ + 1 : 1, 1, passes);
+  const int row = done - (pass - 1) * rows_;
+  char pass_text[32] = "";
+  if (passes > 1) std::snprintf(pass_text, sizeof pass_text, ", pass %d of %d", pass, passes);
+  std::fprintf(out_, "\rRendering: %d of %d rows%s (%d%%), %s elapsed, %s left   ", row, rows_,
+               pass_text, total > 0 ? int(100.0 * done / total) : 100,
+               format_duration(elapsed).c_str(), format_duration(left).c_str());
   std::fflush(out_);
   printed_ = true;
 }

@@ -4,13 +4,18 @@
 #include <chrono>
 #include <cstdio>
 #include <mutex>
+#include <string>
 
 namespace strale::app {
 
 class Progress {
  public:
-  explicit Progress(std::FILE* out) : out_(out), start_(Clock::now()), last_(start_) {}
-  // May be called from any render thread.
+  // `rows`: the rows of the region rendered. The renderer counts rows over all its passes
+  // (anti-aliasing makes two), so the line names the pass rather than a row count the image
+  // does not have.
+  Progress(std::FILE* out, int rows)
+      : out_(out), rows_(rows > 0 ? rows : 1), start_(Clock::now()), last_(start_) {}
+  // `done` of `total` rows over all passes. May be called from any render thread.
   void update(int done, int total);
   // Ends the line, so the statistics start on a fresh one.
   void finish();
@@ -18,6 +23,7 @@ class Progress {
  private:
   using Clock = std::chrono::steady_clock;
   std::FILE* out_;
+  int rows_;
   std::mutex mutex_;
   Clock::time_point start_, last_;
   bool printed_ = false;
