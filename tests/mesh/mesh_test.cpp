@@ -71,6 +71,9 @@ TEST(Mesh, RejectsWhatItCannotRepresent) {
             }).find("vertex 9"),
             std::string::npos);
   EXPECT_NE(error_of([&] { Mesh::from_faces(p, {{0, 1, 1}}); }).find("twice"), std::string::npos);
+  EXPECT_NE(error_of([&] { Mesh::from_faces(p, {{0, 1, 2}, {2, 1, 3, 4, 3}}); }).find(
+                "face 1 uses vertex 3 twice"),
+            std::string::npos);
   // Three faces on one edge.
   EXPECT_NE(error_of([&] {
               Mesh::from_faces(p, {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}});
@@ -293,6 +296,24 @@ TEST(Limit, MeshWithNgonsUsesOneStep) {
     EXPECT_LT(length(a.positions[v] - b.positions[v]), 1e-14);
     EXPECT_LT(length(a.normals[v] - b.normals[v]), 1e-12);
   }
+}
+
+// One face of a million corners (issue 12: it took time growing with the square of its size,
+// and did not finish): built, and a repeated corner at its very end still found.
+TEST(Mesh, OneHugeFaceIsBuiltInLinearTime) {
+  const Index n = 1000000;
+  std::vector<Vec3> p(n);
+  std::vector<Index> face(n);
+  for (Index i = 0; i < n; ++i) {
+    p[i] = {std::cos(i * 6.283185307 / n), std::sin(i * 6.283185307 / n), 0};
+    face[i] = i;
+  }
+  const std::vector<Index> sizes{n};
+  Mesh m = Mesh::from_faces(p, sizes, face);
+  EXPECT_EQ(m.num_faces(), 1u);
+  EXPECT_EQ(m.stats().edges, std::size_t(n));
+  face.back() = 0;
+  EXPECT_NE(error_of([&] { Mesh::from_faces(p, sizes, face); }).find("twice"), std::string::npos);
 }
 
 }  // namespace

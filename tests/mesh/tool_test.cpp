@@ -100,6 +100,15 @@ TEST_F(ToolTest, StatsAndOperations) {
   EXPECT_EQ(r.out, "vertices 12\nedges 20\nfaces 10\nboundary loops 0\neuler 2\n");
   r = run(dir, tool + " grid:3x2 --subdivide catmull-clark 1 --stats");
   EXPECT_EQ(r.out, "vertices 35\nedges 58\nfaces 24\nboundary loops 1\neuler 1\n");
+  // Issue 12: what was written is taken as written, and what cannot fit is refused at once.
+  for (const char* bad : {" grid:0x0 --stats", " grid:-3x2 --stats", " grid:3x0 --stats",
+                          " grid:100000x100000 --stats", " cube --weld -1 --stats",
+                          " grid:1000x1000 --subdivide loop 8 --stats"}) {
+    r = run(dir, tool + bad);
+    EXPECT_NE(r.status, 0) << bad;
+    EXPECT_NE(r.err, "") << bad;
+    EXPECT_EQ(r.out, "") << bad;
+  }
   // Limit, crease, bevel and every output format.
   r = run(dir, tool +
                    " cube --select-faces up --crease 2 --bevel 0.3 0.2 --subdivide cc 2 --limit"

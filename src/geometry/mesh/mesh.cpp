@@ -41,6 +41,9 @@ Mesh Mesh::from_faces(std::vector<Vec3> positions, std::span<const Index> face_s
     throw MeshError("face vertex list has " + std::to_string(face_vertices.size()) +
                     " entries but the face sizes add up to " + std::to_string(total));
   m.he_vert_.assign(face_vertices.begin(), face_vertices.end());
+  // The last face each vertex was seen in: a repeat is found in linear time, whatever the size
+  // of a face (comparing each corner with the earlier ones was quadratic in it).
+  std::vector<Index> seen_in(nv, kNone);
   for (std::size_t f = 0; f + 1 < m.face_begin_.size(); ++f) {
     for (Index h = m.face_begin_[f]; h < m.face_begin_[f + 1]; ++h) {
       Index v = m.he_vert_[h];
@@ -48,9 +51,9 @@ Mesh Mesh::from_faces(std::vector<Vec3> positions, std::span<const Index> face_s
         throw MeshError(face_text(f) + " refers to vertex " + std::to_string(v) +
                             " but there are only " + std::to_string(nv) + " vertices",
                         Index(f));
-      for (Index g = m.face_begin_[f]; g < h; ++g)
-        if (m.he_vert_[g] == v)
-          throw MeshError(face_text(f) + " uses vertex " + std::to_string(v) + " twice", Index(f));
+      if (seen_in[v] == Index(f))
+        throw MeshError(face_text(f) + " uses vertex " + std::to_string(v) + " twice", Index(f));
+      seen_in[v] = Index(f);
     }
   }
   m.build_adjacency();

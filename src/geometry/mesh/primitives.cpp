@@ -1,5 +1,7 @@
 #include "geometry/mesh/primitives.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -167,6 +169,15 @@ Mesh make_primitive(const std::string& spec) {
       throw std::invalid_argument("bad resolution in '" + spec + "' (expected e.g. " + name +
                                   ":16x8)");
     }
+    // Written numbers are taken as written: grid:0x0 or grid:-3x2 is a mistake, not a default.
+    if (a < 1 || (x != std::string::npos && b < 1))
+      throw std::invalid_argument("bad resolution in '" + spec +
+                                  "': the numbers must be whole and at least 1");
+    // Beyond this the mesh cannot be held (about 100 bytes a face): refused before any work.
+    constexpr long long kMaxFaces = 1ll << 26;
+    if ((long long)a * std::max(b, 1) > kMaxFaces)
+      throw std::invalid_argument("resolution in '" + spec + "' is too large (at most " +
+                                  std::to_string(kMaxFaces) + " faces)");
   }
   auto or_default = [](int v, int d) { return v > 0 ? v : d; };
   if (name == "cube") return make_cube();
