@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "image/image_io.h"
+#include "image/source_image.h"
 
 using namespace strale::image;
 namespace fs = std::filesystem;
@@ -99,4 +100,63 @@ TEST(Compare, PsnrAndSsimOfKnownImages) {
   EXPECT_GT(ssim8(a, b), 0.9);
   Image black(32, 32);
   EXPECT_LT(ssim8(a, black), 0.5);
+}
+
+// Image maps keep a file's own depth and channels (issue 12: a 5000x5000 grey map took 1.37 GB
+// as RGBA floats): grey stays one byte a pixel, RGBA 16 stays eight.
+TEST(ImageIo, SourceImagesKeepTheFilesDepthAndChannels) {
+  fs::path dir = fs::temp_directory_path() / "strale_image_source_test";
+  fs::create_directories(dir);
+  Image img = gradient(37, 11);
+  std::string path = (dir / "rgba16.png").string();
+  ASSERT_FALSE(write_image(img, path, {FileFormat::Png, 16, true}));
+  SourceImage src;
+  ASSERT_FALSE(read_png_source(path, src));
+  EXPECT_EQ(src.channels, 4);
+  EXPECT_EQ(src.bits, 16);
+  EXPECT_EQ(src.data.size(), 37u * 11u * 8u);
+  EXPECT_EQ(src.sample(36, 0, 0), 65535u);  // red is x / (w - 1)
+  EXPECT_EQ(src.sample(36, 0, 3), 0u);      // alpha is 1 - x / (w - 1)
+  // A grey PNG (made with Python's zlib): 3x2, 8 bits, one byte a pixel.
+  const unsigned char grey[] = {
+      0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x48,
+      0x44, 0x52, 0x00, 0x00, 0x00, 0x03, 0x00, 0x00, 0x00, 0x02, 0x08, 0x00, 0x00, 0x00,
+      0x00, 0xb8, 0x1f, 0x39, 0xc6, 0x00, 0x00, 0x00, 0x10, 0x49, 0x44, 0x41, 0x54, 0x78,
+      0xda, 0x63, 0x60, 0x68, 0xf8, 0xcf, 0x20, 0xa0, 0x60, 0x00, 0x00, 0x08, 0xa3, 0x01,
+      0xe0, 0x6f, 0x61, 0xe7, 0xd1, 0x00, 0x00, 0x00, 0x00, 0x49, 0x45, 0x4e, 0x44, 0xae,
+      0x42, 0x60, 0x82,
+  };
+  path = (dir / "grey.png").string();
+  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(grey), sizeof grey);
+  ASSERT_FALSE(read_png_source(path, src));
+  EXPECT_EQ(src.channels, 1);
+  EXPECT_EQ(src.bits, 8);
+  EXPECT_EQ(src.data.size(), 6u);
+  fs::remove_all(dir);
+}
+
+// A header asking for a million by a million pixels is refused before anything is allocated,
+// naming the file, the size and the need.
+TEST(ImageIo, AnImageBiggerThanTheMachineIsRefusedUpFront) {
+  fs::path dir = fs::temp_directory_path() / "strale_image_huge_test";
+  fs::create_directories(dir);
+  const unsigned char huge[] = {
+      0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x48,
+      0x44, 0x52, 0x00, 0x0f, 0x42, 0x40, 0x00, 0x0f, 0x42, 0x40, 0x08, 0x00, 0x00, 0x00,
+      0x00, 0x79, 0x06, 0x67, 0xa1, 0x00, 0x00, 0x00, 0x0b, 0x49, 0x44, 0x41, 0x54, 0x78,
+      0xda, 0x63, 0x60, 0x80, 0x01, 0x00, 0x00, 0x0a, 0x00, 0x01, 0xec, 0x24, 0x03, 0xb9,
+      0x00, 0x00, 0x00, 0x00, 0x49, 0x45, 0x4e, 0x44, 0xae, 0x42, 0x60, 0x82,
+  };
+  const std::string path = (dir / "huge.png").string();
+  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(huge), sizeof huge);
+  SourceImage src;
+  auto err = read_png_source(path, src);
+  ASSERT_TRUE(err);
+  EXPECT_NE(err->find("the 1000000x1000000 image '" + path + "' needs 1000.0 GB"),
+            std::string::npos) << *err;
+  Image img;
+  err = read_png(path, img);
+  ASSERT_TRUE(err);
+  EXPECT_NE(err->find("needs 1000.0 GB"), std::string::npos) << *err;
+  fs::remove_all(dir);
 }
