@@ -1,7 +1,11 @@
 #include "sdl/finite_check.h"
 
 #include <cmath>
+#include <cstdio>
 #include <type_traits>
+#include <vector>
+
+#include "functions/program.h"
 
 namespace strale::sdl {
 
@@ -103,6 +107,38 @@ std::optional<std::string> non_finite_part(const scene::Object& o) {
       for (double d : row)
         if (!ok(d)) return std::string("transform");
   if (auto part = shape_part(o.shape)) return *part;
+  return std::nullopt;
+}
+
+std::optional<std::string> isosurface_non_finite(const scene::Isosurface& iso) {
+  const auto& f = iso.function;
+  if (!f || !f->externals.empty() || !f->callees.empty() || f->vector || f->params < 3)
+    return std::nullopt;
+  Vec3 lo = iso.contained_by.corner1, hi = iso.contained_by.corner2;
+  if (iso.contained_by.sphere) {
+    const double r = iso.contained_by.radius;
+    lo = iso.contained_by.center - Vec3{r, r, r};
+    hi = iso.contained_by.center + Vec3{r, r, r};
+  }
+  std::vector<double> scratch(f->scratch_size());
+  std::vector<double> args(std::size_t(f->params), 0.0);
+  constexpr int kSteps = 5;
+  for (int i = 0; i < kSteps; ++i)
+    for (int j = 0; j < kSteps; ++j)
+      for (int k = 0; k < kSteps; ++k) {
+        const double t[3] = {double(i) / (kSteps - 1), double(j) / (kSteps - 1),
+                             double(k) / (kSteps - 1)};
+        args[0] = lo.x + (hi.x - lo.x) * t[0];
+        args[1] = lo.y + (hi.y - lo.y) * t[1];
+        args[2] = lo.z + (hi.z - lo.z) * t[2];
+        const double v = f->evaluate(args.data(), scratch.data());
+        if (!std::isfinite(v)) {
+          char buf[160];
+          std::snprintf(buf, sizeof buf, "gives %s at <%g, %g, %g>", std::isnan(v) ? "nan" : "inf",
+                        args[0], args[1], args[2]);
+          return std::string(buf);
+        }
+      }
   return std::nullopt;
 }
 

@@ -14,4 +14,10 @@ namespace strale::sdl {
 // finite. Only the object's own data: the children of a CSG were checked when they were made.
 std::optional<std::string> non_finite_part(const scene::Object& o);
 
+// Where an isosurface's function is not a finite number, sampled on a 5 x 5 x 5 grid over its
+// container: "gives nan at <0, 0, 0>"; nothing if every sample is finite or the function calls
+// pattern or pigment functions (those are only known to the renderer). A warning, not a reason
+// to drop the shape: POV-Ray draws the rest.
+std::optional<std::string> isosurface_non_finite(const scene::Isosurface& iso);
+
 }  // namespace strale::sdl

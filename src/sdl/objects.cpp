@@ -107,6 +107,10 @@ void Interpreter::finish_object(const Token& kw, scene::Object& o) {
   if (o.depth > kMaxObjectDepth)
     fail(kw, "objects nested too deep (more than " + std::to_string(kMaxObjectDepth) +
                  " levels of CSG, clipped_by and bounded_by)");
+  if (const auto* iso = std::get_if<scene::Isosurface>(&o.shape))
+    if (auto where_bad = isosurface_non_finite(*iso))
+      warn(kw, "this isosurface's function " + *where_bad +
+                   " (not a finite number): the surface is undefined there");
   if (auto part = non_finite_part(o)) {
     std::string what = kw.kind == Tok::Keyword ? std::string(keyword_name(kw.kw())) : "object";
     warn(kw, "this " + what + " has a " + *part +

@@ -133,13 +133,17 @@ TEST(Reliability, NonFiniteNumbersWarnAndTheirShapesAreLeftOut) {
         "camera { location <0, 0, -5> look_at 0 }\n"
         "#declare Z = 0/0;\n"
         "sphere { <Z, 0, 0>, 1 pigment { rgb 1 } }\n"
-        "box { -1, 1 translate <1/0, 0, 0> pigment { rgb 1 } }\n");
+        "box { -1, 1 translate <1/0, 0, 0> pigment { rgb 1 } }\n"
+        "isosurface { function { ln(x) } pigment { rgb 1 } }\n");
   Outcome r = strale("nan.pov +W16 +H16 -F", d);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("nan.pov:2:15: warning: divide by zero"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("nan.pov:3:1: warning: this sphere has a centre that is not a finite"),
             std::string::npos) << r.err;
   EXPECT_NE(r.err.find("nan.pov:4:1: warning: this box has a transform that is not a finite"),
+            std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("nan.pov:5:1: warning: this isosurface's function gives nan at <-1, -1, "
+                       "-1>"),
             std::string::npos) << r.err;
 }
 
