@@ -97,6 +97,14 @@ void Interpreter::do_fopen(const Token& kw) {
   f.writing = !mode.is(Kw::k_read);
   f.path = allowed_file(kw, file, f.writing);
   if (f.writing) {
+    // Writing over the scene or a file it has read would lose it (POV-Ray lets it happen).
+    std::vector<std::string> read = files_read_;
+    read.push_back(*files_[0].name);
+    for (const auto& r : read) {
+      std::error_code ec;
+      if (fs::exists(r, ec) && fs::exists(f.path, ec) && fs::equivalent(r, f.path, ec))
+        fail(kw, "#fopen may not write '" + f.path + "': the scene reads it (" + r + ")");
+    }
     std::ofstream out(f.path,
                       std::ios::binary | (mode.is(Kw::k_append) ? std::ios::app : std::ios::trunc));
     if (!out) fail(kw, "cannot open '" + f.path + "' for writing");

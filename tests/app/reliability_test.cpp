@@ -109,6 +109,24 @@ TEST(Reliability, OutputNeverReplacesAFileTheSceneReads) {
   EXPECT_EQ(slurp(d / "o.ini"), "Output_File_Name=o.ini\n");
 }
 
+// The same class of loss by other outputs: the #debug file and #fopen ... write.
+TEST(Reliability, DebugFilesAndFopenWritesNeverReplaceWhatIsRead) {
+  fs::path d = fresh_dir();
+  const std::string inc = "#declare R = 1;\n";
+  write(d / "a.inc", inc);
+  const std::string scene =
+      "#include \"a.inc\"\n#fopen F \"a.inc\" write\n#write (F, \"lost\")\n";
+  write(d / "s.pov", scene);
+  Outcome r = strale("s.pov +W8 +H8 -F", d);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("s.pov:2:1: error: #fopen may not write"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(d / "a.inc"), inc);
+  r = strale("s.pov +GDs.pov +W8 +H8 -F", d);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("the debug file 's.pov' would replace"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(d / "s.pov"), scene);
+}
+
 TEST(Reliability, AFolderIsNotAScene) {
   fs::path d = fresh_dir();
   fs::create_directories(d / "folder");

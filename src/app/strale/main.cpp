@@ -145,6 +145,11 @@ int run(int argc, char** argv) {
   // The #debug stream goes to the console and/or a file (+GD<file>), as POV-Ray's does.
   std::ofstream debug_file;
   if (opt.debug_file) {
+    if (auto hit = app::output_overwrites(*opt.debug_file, inputs)) {
+      std::fprintf(stderr, "strale: error: the debug file '%s' would replace '%s', which the "
+                           "render reads\n", opt.debug_file->c_str(), hit->c_str());
+      return 1;
+    }
     debug_file.open(*opt.debug_file);
     if (!debug_file) {
       std::fprintf(stderr, "strale: error: cannot write the debug file '%s'\n",
