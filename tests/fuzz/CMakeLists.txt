@@ -1,4 +1,5 @@
-# libFuzzer target over the scene-language lexer and interpreter. A project of its own, built with
+# libFuzzer targets over what reads user input: the scene language (sdl_fuzz), PNG files,
+# mesh files, the command line and INI files. A project of its own, built with
 # clang only (scripts/fuzz-sdl.sh), so the normal g++ build never sees it:
 #   CC=clang-14 CXX=clang++-14 cmake -S tests/fuzz -B build-fuzz -G Ninja
 cmake_minimum_required(VERSION 3.25)
@@ -40,7 +41,21 @@ add_subdirectory(${STRALE_ROOT}/src/functions/internal ${CMAKE_BINARY_DIR}/funct
 add_subdirectory(${STRALE_ROOT}/src/functions ${CMAKE_BINARY_DIR}/functions)
 add_subdirectory(${STRALE_ROOT}/src/geometry/curves ${CMAKE_BINARY_DIR}/curves)  # curve values, sweep
 add_subdirectory(${STRALE_ROOT}/src/sdl ${CMAKE_BINARY_DIR}/sdl)
+# The other readers of user files: PNG, meshes, the command line and INI files.
+add_subdirectory(${STRALE_ROOT}/src/util ${CMAKE_BINARY_DIR}/util)
+add_subdirectory(${STRALE_ROOT}/src/image ${CMAKE_BINARY_DIR}/image)
+add_subdirectory(${STRALE_ROOT}/src/geometry/mesh ${CMAKE_BINARY_DIR}/mesh)
+add_subdirectory(${STRALE_ROOT}/src/geometry/meshio ${CMAKE_BINARY_DIR}/meshio)
+add_subdirectory(${STRALE_ROOT}/src/app/strale ${CMAKE_BINARY_DIR}/app)
 
 add_executable(sdl_fuzz sdl_fuzz.cpp)
 target_link_libraries(sdl_fuzz PRIVATE strale_sdl strale_options)
 target_link_options(sdl_fuzz PRIVATE -fsanitize=fuzzer)
+
+foreach(target png_fuzz mesh_fuzz options_fuzz)
+  add_executable(${target} ${target}.cpp)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+endforeach()
+target_link_libraries(png_fuzz PRIVATE strale_image strale_options)
+target_link_libraries(mesh_fuzz PRIVATE strale_meshio strale_options)
+target_link_libraries(options_fuzz PRIVATE strale_cli strale_options)
