@@ -134,6 +134,9 @@ TEST(Reliability, AFolderIsNotAScene) {
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("'folder' is a folder, not a scene file"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(d / "folder.png"));
+  r = strale("+I/dev/zero +O" + (d / "zero.png").string() + " +W8 +H8", d);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("'/dev/zero' is a device, not a scene file"), std::string::npos) << r.err;
 }
 
 TEST(Reliability, AMissingOutputFolderIsReportedBeforeParsing) {

@@ -99,6 +99,11 @@ int run(int argc, char** argv) {
                  opt.input.c_str());
     return 1;
   }
+  if (fs::is_character_file(opt.input) || fs::is_block_file(opt.input)) {  // /dev/zero: endless
+    std::fprintf(stderr, "strale: error: '%s' is a device, not a scene file\n",
+                 opt.input.c_str());
+    return 1;
+  }
   // The image may not replace what the render reads; and a folder that cannot take it is
   // reported now, not after the render.
   const std::string out_path = app::output_path(opt);
