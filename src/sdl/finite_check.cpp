@@ -110,6 +110,23 @@ std::optional<std::string> non_finite_part(const scene::Object& o) {
   return std::nullopt;
 }
 
+std::optional<std::string> non_finite_part(const scene::Light& l) {
+  const double colour[] = {l.color.r, l.color.g, l.color.b};
+  for (double d : colour)
+    if (!ok(d)) return std::string("colour");
+  return first_bad(field("location", l.location), field("point_at", l.point_at),
+                   field("radius", l.radius), field("falloff", l.falloff),
+                   field("tightness", l.tightness), field("fade_distance", l.fade_distance),
+                   field("fade_power", l.fade_power), field("area axes", l.axis1),
+                   field("area axes", l.axis2));
+}
+
+std::optional<std::string> non_finite_part(const scene::Camera& c) {
+  return first_bad(field("location", c.location), field("direction", c.direction),
+                   field("up vector", c.up), field("right vector", c.right),
+                   field("angle", c.angle));
+}
+
 std::optional<std::string> isosurface_non_finite(const scene::Isosurface& iso) {
   const auto& f = iso.function;
   if (!f || !f->externals.empty() || !f->callees.empty() || f->vector || f->params < 3)

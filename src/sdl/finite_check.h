@@ -14,6 +14,10 @@ namespace strale::sdl {
 // finite. Only the object's own data: the children of a CSG were checked when they were made.
 std::optional<std::string> non_finite_part(const scene::Object& o);
 
+// The same for a light ("location", "colour", ...) and a camera: a nan there spoils every pixel.
+std::optional<std::string> non_finite_part(const scene::Light& l);
+std::optional<std::string> non_finite_part(const scene::Camera& c);
+
 // Where an isosurface's function is not a finite number, sampled on a 5 x 5 x 5 grid over its
 // container: "gives nan at <0, 0, 0>"; nothing if every sample is finite or the function calls
 // pattern or pigment functions (those are only known to the renderer). A warning, not a reason

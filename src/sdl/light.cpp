@@ -1,4 +1,5 @@
 // light_source: point, spot, cylinder and parallel lights, area lights, and their transforms.
+#include "sdl/finite_check.h"
 #include "sdl/interpreter.h"
 #include "sdl/pattern_grammar.h"
 #include "sdl/photons.h"
@@ -145,6 +146,15 @@ Value Interpreter::parse_light_mods(const Token& kw, scene::Light l) {
       default:
         fail(t, "expected a light source item, found " + describe(t));
     }
+  }
+  if (auto part = non_finite_part(l)) {
+    // Left in place but dark, so that it lights nothing rather than every pixel with nan.
+    warn(kw, "this light_source has a " + *part +
+                 " that is not a finite number (nan or inf); it is left out of the scene");
+    scene::Light dark;
+    dark.color = {0, 0, 0};
+    dark.where = l.where;
+    l = dark;
   }
   return Value::of(ValueType::Light, std::make_shared<const scene::Light>(l));
 }

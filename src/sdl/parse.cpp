@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "sdl/debug_wrap.h"
+#include "sdl/finite_check.h"
 #include "sdl/interpreter.h"
 #include "sdl/statistics.h"
 
@@ -29,6 +30,12 @@ void Interpreter::parse_top_level(const Token& t) {
     switch (t.kind == Tok::Keyword ? t.kw() : Kw::count_) {
       case Kw::k_camera:
         scene_.camera = parse_camera(t)->camera;
+        if (auto part = non_finite_part(scene_.camera)) {
+          warn(t, "this camera has a " + *part +
+                      " that is not a finite number (nan or inf); POV-Ray's default camera is "
+                      "used instead");
+          scene_.camera = scene::Camera{};
+        }
         return;
       case Kw::k_global_settings:
         parse_global_settings(t);

@@ -155,7 +155,9 @@ TEST(Reliability, NonFiniteNumbersWarnAndTheirShapesAreLeftOut) {
         "#declare Z = 0/0;\n"
         "sphere { <Z, 0, 0>, 1 pigment { rgb 1 } }\n"
         "box { -1, 1 translate <1/0, 0, 0> pigment { rgb 1 } }\n"
-        "isosurface { function { ln(x) } pigment { rgb 1 } }\n");
+        "isosurface { function { ln(x) } pigment { rgb 1 } }\n"
+        "light_source { <0, Z, 0> rgb 1 }\n"
+        "camera { location <0, Z, -5> look_at 0 }\n");
   Outcome r = strale("nan.pov +W16 +H16 -F", d);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("nan.pov:2:15: warning: divide by zero"), std::string::npos) << r.err;
@@ -166,6 +168,10 @@ TEST(Reliability, NonFiniteNumbersWarnAndTheirShapesAreLeftOut) {
   EXPECT_NE(r.err.find("nan.pov:5:1: warning: this isosurface's function gives nan at <-1, -1, "
                        "-1>"),
             std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("nan.pov:6:1: warning: this light_source has a location that is not a "
+                       "finite number"),
+            std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("nan.pov:7:1: warning: this camera has a"), std::string::npos) << r.err;
 }
 
 TEST(Reliability, ErrorsFromTheCreationStepAreNotPrefixedTwice) {
