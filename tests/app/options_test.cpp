@@ -209,3 +209,14 @@ TEST(Progress, NamesThePassNotADoubledRowCount) {
   EXPECT_NE(text.find("Rendering: 3000 of 3000 rows, pass 2 of 2 (100%)"), std::string::npos)
       << text;
 }
+
+// Found by options_fuzz (+SR0555...5, 42 digits): a row number past int's
+// range was converted to int before it was clamped to the image.
+TEST(Options, HugeRowAndColumnNumbersClampToTheImage) {
+  PixelRegion r = resolve_region(parse({"s.pov", "+W20", "+H10", "+SR1e40", "+EC555555555555"}));
+  EXPECT_EQ(r.first_row, 10);
+  EXPECT_EQ(r.end_col, 20);
+  r = resolve_region(parse({"s.pov", "+W20", "+H10", "+ER99999999999", "+SC2"}));
+  EXPECT_EQ(r.end_row, 10);
+  EXPECT_EQ(r.first_col, 1);
+}

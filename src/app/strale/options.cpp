@@ -338,7 +338,9 @@ PixelRegion resolve_region(const Options& opt) {
       double v = b->value * size;
       return std::clamp(is_end ? int(std::ceil(v)) : int(std::floor(v)), 0, size);
     }
-    int n = int(b->value);  // 1-based and inclusive, so start n is index n-1, end n is bound n
+    // 1-based and inclusive, so start n is index n-1, end n is bound n. Clamped while still a
+    // double: +SR1e40 must not overflow an int (found by options_fuzz).
+    int n = int(std::clamp(b->value, 0.0, double(size) + 1));
     return std::clamp(is_end ? n : n - 1, 0, size);
   };
   PixelRegion r;
