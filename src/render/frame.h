@@ -6,7 +6,6 @@
 #include <atomic>
 #include <functional>
 #include <mutex>
-#include <thread>
 #include <vector>
 
 #include "image/image.h"
@@ -14,6 +13,7 @@
 #include "render/gamma.h"
 #include "render/render.h"
 #include "render/tracer.h"
+#include "util/big_stack.h"
 
 namespace strale::render {
 
@@ -66,8 +66,9 @@ struct Frame {
       }
     };
     if (threads <= 1) return worker(0);
-    std::vector<std::thread> pool;
-    for (int i = 0; i < threads; ++i) pool.emplace_back(worker, i);
+    // Big stacks: tracing recurses once per level of CSG nesting, which scenes choose.
+    std::vector<util::BigStackThread> pool;
+    for (int i = 0; i < threads; ++i) pool.emplace_back([&worker, i] { worker(i); });
     for (auto& t : pool) t.join();
   }
 };
