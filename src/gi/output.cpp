@@ -1,5 +1,7 @@
 #include "gi/output.h"
 
+#include "gi/write_file.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -26,30 +28,6 @@ bool format_from_path(const std::string& path, MeshFormat& out) {
 }
 
 namespace {
-
-// Writes through `body` into path + ".tmp", then renames; removes the temporary on failure.
-template <class Body>
-void write_file(const std::string& path, Body&& body) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    if (!f) throw std::runtime_error("cannot write '" + path + "'");
-    f.precision(9);
-    body(f);
-    f.flush();
-    if (!f) {
-      f.close();
-      std::remove(tmp.c_str());
-      throw std::runtime_error("cannot write '" + path + "'");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write '" + path + "': " + ec.message());
-  }
-}
 
 // Vertices moved by `offset` along the mean normal of the elements using them.
 std::vector<Vec3> offset_vertices(const Model& model, double offset) {

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "gi/meshing.h"
+#include "gi/write_file.h"
 
 namespace strale::gi {
 
@@ -72,23 +73,7 @@ void write_solution(const std::string& path, const SolutionFile& s) {
   const std::string text = body.str();
   std::uint64_t h = kFnvOffset;
   mix(h, text.data(), text.size());
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << text << "checksum " << hex(h) << "\n";
-    f.flush();
-    if (!f) {
-      f.close();
-      std::remove(tmp.c_str());
-      throw std::runtime_error("cannot write '" + path + "'");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write '" + path + "': " + ec.message());
-  }
+  write_file(path, [&](std::ostream& f) { f << text << "checksum " << hex(h) << "\n"; });
 }
 
 namespace {
