@@ -21,9 +21,10 @@ if [ "$other_seconds" -gt 0 ]; then
     tail -1 "build/$target.log"
   done
 fi
-ctest --test-dir build --output-on-failure -j "$(nproc)"
 # A subset of the tests under ASan and UBSan, within about ten minutes.
 if [ "${STRALE_SANITIZE:-1}" != 0 ]; then
   scripts/sanitize.sh > build/sanitize.log 2>&1 || { tail -60 build/sanitize.log; exit 1; }
   tail -3 build/sanitize.log
 fi
+# The whole suite last, so that its summary closes the run.
+ctest --test-dir build --output-on-failure -j "$(nproc)"
