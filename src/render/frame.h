@@ -33,8 +33,10 @@ struct Frame {
   // How many row steps the whole frame takes (each pass counts its rows), and one done.
   int progress_total = 0;
   std::function<void()> row_done;
-  // Working-space colour to the output's encoded value, and to the key antialiasing compares.
-  std::function<double(double)> encode, aa_key;
+  // Working-space colour to the output's encoded value, and to the key antialiasing compares
+  // (tables: they run for every channel of every pixel).
+  const OutputGamma::Table& encode;
+  const OutputGamma::Table& aa_key;
   long long supersamples = 0;  // rays traced beyond one per pixel
 
   // The colour seen through image point (px, py) (pixels, y down).

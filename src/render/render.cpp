@@ -91,9 +91,7 @@ image::Image render(const scene::Scene& scene, const RenderOptions& opt, RenderS
   const OutputGamma::Table aa_key(
       [&](double v) { return std::pow(gamma.to_linear(v), inv_aa_gamma); });
 
-  Frame f{*rs, opt, img, reg, threads, tstats};
-  f.encode = [&](double v) { return encode(v); };
-  f.aa_key = [&](double v) { return aa_key(v); };
+  Frame f{*rs, opt, img, reg, threads, tstats, 0, {}, encode, aa_key};
   const bool aa = opt.antialias && opt.aa_depth >= 1;
   const bool recursive = aa && opt.aa_method == 2;
   // Progress counts every pass's rows: method 1 traces the frame twice (centres, then the

@@ -42,7 +42,8 @@ Rgb Tracer::shadow(const Vec3& p, const LightSample& s, size_t li, ThreadStats& 
   // POV-Ray-style cache: the last opaque occluder of this light is likely to block again.
   Hit h;
   auto opaque_hit = [&](const Hit& hit) {
-    return !g.primitive(hit).no_shadow && g.primitive(hit).material_of(hit.part).opaque;
+    const Primitive& prim = g.primitive(hit);
+    return !prim.no_shadow && prim.material_of(hit.part).opaque;
   };
   if (const Shape* c = shadow_cache_[li]) {
     if (c->intersect(ray, tmin, tmax, h) && opaque_hit(h)) {
@@ -98,11 +99,16 @@ Tracer::Lit Tracer::direct_light(const Ray& ray, const SurfacePoint& sp, const R
   const Vec3 to_eye = -ray.direction;
   const int group = sp.primitive.light_group;
   const bool fog = media.solids() == 0 && scene_.atmosphere.has_fog();
-  // Jittered area-light samples vary with the point, the same on every thread.
+  // Jittered area-light samples vary with the point, the same on every thread (worked out for
+  // the first area light only).
   uint64_t key = 0;
-  for (double c : {sp.p.x, sp.p.y, sp.p.z}) key = mix64(key ^ std::bit_cast<uint64_t>(c));
+  bool keyed = false;
   for (size_t i = 0; i < scene_.lights.size(); ++i) {
     const Light& l = scene_.lights[i];
+    if (l.is_area() && !keyed) {
+      for (double c : {sp.p.x, sp.p.y, sp.p.z}) key = mix64(key ^ std::bit_cast<uint64_t>(c));
+      keyed = true;
+    }
     if (l.group != group && (l.group != 0 || !scene_.group_global_lights[group])) continue;
     auto arriving = [&](LightSample s, const Rgb& through) {
       Rgb lc = s.color * through;
@@ -194,15 +200,15 @@ Rgb Tracer::shade(const Ray& ray, const SurfacePoint& sp, int level, double weig
   col *= opacity;
   col += lit.highlight;
 
+  const int max_level = scene_.settings.max_trace_level;
+  const double bailout = scene_.settings.adc_bailout;
+  if (level >= max_level || (!mat.reflective && transmit_all <= 0)) return col;
   const double cos_i = dot(-ray.direction, n);
   const Vec3 refl_dir = ray.direction + n * (2 * cos_i);
   // The media on both sides of this surface, from the ray's side.
   const Interior* obj = sp.primitive.interior;
   const double n_from = sp.entering ? media.medium().ior : obj->ior;
   const double n_to = sp.entering ? obj->ior : media.medium_without(obj).ior;
-  const int max_level = scene_.settings.max_trace_level;
-  const double bailout = scene_.settings.adc_bailout;
-  if (level >= max_level) return col;
 
   Rgb refl = mat.reflective ? shading::reflectivity(fin, cos_i,
                                                     sp.entering ? n_to / n_from : n_from / n_to,
