@@ -2,27 +2,20 @@
 
 namespace strale::shapes {
 
-namespace {
-// The box common to a shape and every shape of a list (inverted ones bound nothing).
-BBox common_bounds(const Shape& s, const std::vector<std::unique_ptr<Shape>>& list) {
-  BBox b = s.bounds();
-  for (const auto& c : list) {
+Limited::Limited(std::unique_ptr<Shape> child, std::vector<std::unique_ptr<Shape>> limits)
+    : Shape(child->kind()), child_(std::move(child)), limits_(std::move(limits)) {
+  // The box common to the shape and every limit (inverted ones bound nothing).
+  bounds_ = child_->bounds();
+  for (const auto& c : limits_) {
     if (c->inverted) continue;
     BBox cb = c->bounds();
-    b.lo = max(b.lo, cb.lo);
-    b.hi = min(b.hi, cb.hi);
+    bounds_.lo = max(bounds_.lo, cb.lo);
+    bounds_.hi = min(bounds_.hi, cb.hi);
   }
-  return b;
-}
-}  // namespace
-
-Clipped::Clipped(std::unique_ptr<Shape> child, std::vector<std::unique_ptr<Shape>> clips)
-    : Shape(child->kind()), child_(std::move(child)), clips_(std::move(clips)) {
-  bounds_ = common_bounds(*child_, clips_);
 }
 
 bool Clipped::kept(const Vec3& p) const {
-  for (const auto& c : clips_)
+  for (const auto& c : limits_)
     if (!c->inside(p)) return false;
   return true;
 }
@@ -41,14 +34,9 @@ void Clipped::intersect_all(const Ray& ray, double tmin, std::vector<Hit>& out) 
   out.resize(w);
 }
 
-Bounded::Bounded(std::unique_ptr<Shape> child, std::vector<std::unique_ptr<Shape>> bounds)
-    : Shape(child->kind()), child_(std::move(child)), bounding_(std::move(bounds)) {
-  bounds_ = common_bounds(*child_, bounding_);
-}
-
 bool Bounded::reaches(const Ray& ray, double tmin, double tmax) const {
   // POV-Ray tests the object only when the ray meets every bounding shape (or starts in it).
-  for (const auto& b : bounding_) {
+  for (const auto& b : limits_) {
     Hit h;
     if (b->inside(ray.at(tmin)) || b->intersect(ray, tmin, tmax, h)) continue;
     return false;
