@@ -34,7 +34,7 @@ int whole_number(Interpreter& in, const Token& at, double v, const char* what, d
 // { item, item, ... } with optional commas, after the list's name.
 template <class F>
 void braced_list(Interpreter& in, const Token& name, F&& item) {
-  in.expect_lbrace(in.ident_name(name).c_str());
+  in.expect_lbrace(in.ident_name(name));
   for (;;) {
     in.accept(Sym::Comma);
     if (in.accept(Sym::RBrace)) return;

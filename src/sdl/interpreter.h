@@ -79,7 +79,9 @@ class Interpreter {
     return false;
   }
   void expect(Sym s, const char* what);
-  void expect_lbrace(const char* what);
+  // `what` is copied before the next token is read: reading it may intern new names (an
+  // #include), which moves the interner's strings, so a name taken from them would dangle.
+  void expect_lbrace(std::string what);
   void expect_rbrace(const Token& open);
   std::string describe(const Token& t) const;
   [[noreturn]] void fail(const Token& t, const std::string& msg) const;

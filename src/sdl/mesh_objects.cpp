@@ -190,7 +190,7 @@ bool Interpreter::parse_mesh_object(const Token& kw, scene::Object& o) {
     std::vector<scene::Vec3> pts;
     std::vector<double> weights;
     auto float_list = [&](const Token& open, std::vector<double>& out) {
-      expect_lbrace(ident_name(open).c_str());
+      expect_lbrace(ident_name(open));
       for (;;) {
         accept(Sym::Comma);
         if (accept(Sym::RBrace)) return;

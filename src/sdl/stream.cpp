@@ -59,7 +59,7 @@ void Interpreter::expect(Sym s, const char* what) {
                 (what && *what ? std::string(" ") + what : "") + ", found " + describe(t));
 }
 
-void Interpreter::expect_lbrace(const char* what) {
+void Interpreter::expect_lbrace(std::string what) {
   Token t = next();
   if (!t.is(Sym::LBrace))
     fail(t, std::string("expected '{' after ") + what + ", found " + describe(t));

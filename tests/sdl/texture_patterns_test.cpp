@@ -250,5 +250,15 @@ TEST(Finish, ABlockInATextureChangesTheFinishThatIsThere) {
   EXPECT_DOUBLE_EQ(s.objects[2]->texture->finish->diffuse, 0.9);
 }
 
+TEST(Errors, AnIncludeWhereABlockShouldOpenDoesNotLoseTheBlocksName) {
+  // Found by sdl_fuzz (tests/fuzz/corpus/err_include_in_list_name.pov): reading the token after
+  // `points` lexed an #include, whose new names moved the interner's strings while the message
+  // still pointed into them (use after free under ASan).
+  std::string e = error_of(
+      "#declare K = bspline_curve { degree 3 closed points#include \"colors.inc\"\n"
+      "camera { <1,0,0> }\n");
+  EXPECT_NE(e.find("expected '{' after points"), std::string::npos) << e;
+}
+
 }  // namespace
 }  // namespace strale::sdl::test
