@@ -127,35 +127,33 @@ def common_switches(args, clock):
     return sw
 
 
-def render_povray(args, scene_path, clock, out_png):
-    folder = os.path.dirname(scene_path)
-    with tempfile.TemporaryDirectory(prefix="corpus-pov-") as work:
-        cmd = ["povray", "+I" + scene_path, "+O" + os.path.join(work, "out.png"), "+FN8", "-D",
-               "-P", "+L" + folder, "+L" + POV_INCLUDE] + common_switches(args, clock)
-        status, secs, err = run_timed(cmd, work, args.timeout)
+def render_in_temp(cmd_for, failed, args, out_png, prefix):
+    """Runs the renderer in a fresh folder (scenes may write files); copies its image out."""
+    with tempfile.TemporaryDirectory(prefix=prefix) as work:
         produced = os.path.join(work, "out.png")
+        status, secs, err = run_timed(cmd_for(produced), work, args.timeout)
         if status is None:
             return "timeout", secs, err
         if status != 0 or not os.path.exists(produced):
-            return "povray-failed", secs, err
+            return failed, secs, err
         shutil.copyfile(produced, out_png)
         return "ok", secs, err
+
+
+def render_povray(args, scene_path, clock, out_png):
+    folder = os.path.dirname(scene_path)
+    return render_in_temp(
+        lambda out: ["povray", "+I" + scene_path, "+O" + out, "+FN8", "-D", "-P", "+L" + folder,
+                     "+L" + POV_INCLUDE] + common_switches(args, clock),
+        "povray-failed", args, out_png, "corpus-pov-")
 
 
 def render_strale(args, scene_path, clock, out_png):
     folder = os.path.dirname(scene_path)
-    with tempfile.TemporaryDirectory(prefix="corpus-strale-") as work:
-        cmd = [args.strale, "+I" + scene_path, "+O" + os.path.join(work, "out.png"), "+FN8",
-               "+L" + folder] + (["+L" + POV_INCLUDE] if args.povray_includes else []) + \
-            common_switches(args, clock)
-        status, secs, err = run_timed(cmd, work, args.timeout)
-        produced = os.path.join(work, "out.png")
-        if status is None:
-            return "timeout", secs, err
-        if status != 0 or not os.path.exists(produced):
-            return "strale-failed", secs, err
-        shutil.copyfile(produced, out_png)
-        return "ok", secs, err
+    return render_in_temp(
+        lambda out: [args.strale, "+I" + scene_path, "+O" + out, "+FN8", "+L" + folder]
+        + (["+L" + POV_INCLUDE] if args.povray_includes else []) + common_switches(args, clock),
+        "strale-failed", args, out_png, "corpus-strale-")
 
 
 def compare_images(args, a, b, side_by_side=None):
