@@ -71,7 +71,7 @@ for sides, tiles in ((3, 1), (3, 4), (4, 3), (6, 2)):
 PIGMENT_PROBES["pavement_s4_t4_p5_form2"] = (
     "pavement number_of_sides 4 number_of_tiles 4 pattern 5 form 2 exterior 1 interior 2")
 PROBES.update(PIGMENT_PROBES)
-PROBES_NOT_DRAWN.update(PIGMENT_PROBES)
+PROBES_NOT_DRAWN.update({k: 1 for k in PIGMENT_PROBES if k != "tiling1"})
 
 
 def write_probe_df3(path, width):

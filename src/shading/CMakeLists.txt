@@ -1,4 +1,4 @@
 # Pigments, finishes and POV-Ray's lighting terms.
-add_library(strale_shading STATIC pigment.cpp pattern.cpp fractal_patterns.cpp spiral_patterns.cpp surface_patterns.cpp density_file.cpp image_map.cpp lighting.cpp)
+add_library(strale_shading STATIC pigment.cpp pattern.cpp fractal_patterns.cpp spiral_patterns.cpp surface_patterns.cpp density_file.cpp tiling_patterns.cpp image_map.cpp lighting.cpp)
 target_link_libraries(strale_shading PUBLIC strale_scene strale_math strale_options
                       PRIVATE strale_image strale_functions_internal)

@@ -8,6 +8,7 @@
 #include "functions/program.h"
 #include "shading/fractal_patterns.h"
 #include "shading/spiral_patterns.h"
+#include "shading/tiling_patterns.h"
 
 namespace strale::shading {
 
@@ -225,6 +226,8 @@ double pattern_value(PatternKind k, const scene::PatternParams& q, const math::V
       return spiral2_value(q, p);
     case PatternKind::Quilted:
       return quilted_value(q, p);
+    case PatternKind::Tiling:  // drawn for the types tiling_is_drawn names (Pigment checks)
+      return tiling_value(q, p);
     default:
       return 0.5;
   }

@@ -7,6 +7,7 @@
 #include "shading/image_map.h"
 #include "shading/pattern.h"
 #include "shading/surface_patterns.h"
+#include "shading/tiling_patterns.h"
 
 namespace strale::shading {
 
@@ -68,8 +69,14 @@ void Pigment::compile_pattern(const scene::Pigment& source, const PigmentContext
   auto warn = [&](const std::string& what) {
     if (context.warn) context.warn(what + " (at " + source.where.str() + ")");
   };
-  drawn_ = pattern_is_drawn(kind_);
-  if (!drawn_) warn(std::string("pigment pattern '") + pattern_name(kind_) + "' (not drawn yet)");
+  drawn_ = pattern_is_drawn(kind_) || (kind_ == scene::PatternKind::Tiling &&
+                                        tiling_is_drawn(source.params.tiling_type));
+  if (!drawn_)
+    warn(std::string("pigment pattern '") + pattern_name(kind_) +
+         (kind_ == scene::PatternKind::Tiling
+              ? " " + std::to_string(source.params.tiling_type) + "'"
+              : std::string("'")) +
+         " (not drawn yet)");
   if (source.turbulence.x != 0 || source.turbulence.y != 0 || source.turbulence.z != 0) {
     scene::Warp t;
     t.vector = source.turbulence;
