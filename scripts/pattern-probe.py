@@ -74,6 +74,10 @@ PROBES.update(PIGMENT_PROBES)
 PROBES_NOT_DRAWN.update({k: 1 for k in PIGMENT_PROBES if k != "tiling1"})
 
 
+# The least share (percent) each drawn probe must keep under --check; 100 unless listed.
+EXPECTED_SHARE = {"density_file_smooth": 98.6, "magnet2_interior1": 99.5}
+
+
 def write_probe_df3(path, width):
     """A 5 x 4 x 3 voxel file of `width` bytes a voxel, every voxel different."""
     import struct
@@ -137,6 +141,8 @@ def main():
     ap.add_argument("--strale", default=os.path.join(ROOT, "build/src/app/strale/strale"))
     ap.add_argument("--write", action="store_true")
     ap.add_argument("--refresh", action="store_true", help="run povray again")
+    ap.add_argument("--check", action="store_true",
+                    help="exit 1 when a drawn probe falls below its share (EXPECTED_SHARE)")
     ap.add_argument("--show", type=int, default=0, help="print the first N differing points")
     ap.add_argument("names", nargs="*")
     a = ap.parse_args()
@@ -149,6 +155,7 @@ def main():
         for n in names:
             write_scene(n, PROBES[n])
     pts = points()
+    failed = []
     for n in names:
         scene = n + ".pov"
         # POV-Ray's values are kept beside the scene (<name>.povray.txt, committed), so the
@@ -164,15 +171,24 @@ def main():
         ours = values([a.strale, "+I" + scene, "-D", "-V", "+W1", "+H1", "-F"])
         if len(pov) != POINTS or len(ours) != POINTS:
             print("%-20s povray %d values, strale %d" % (n, len(pov), len(ours)))
+            failed.append(n)
             continue
         same = sum(1 for p, q in zip(pov, ours) if abs(p - q) <= 1e-6)
         print("%-26s %6.2f%% equal to 1e-6%s" % (n, 100.0 * same / POINTS,
                                                   " (not drawn yet)" if n in PROBES_NOT_DRAWN else ""))
+        if n not in PROBES_NOT_DRAWN and 100.0 * same / POINTS < EXPECTED_SHARE.get(n, 100.0) - 1e-9:
+            failed.append(n)
         shown = 0
         for i, (p, q) in enumerate(zip(pov, ours)):
             if abs(p - q) > 1e-6 and shown < a.show:
                 print("   <%.4f, %.4f, %.4f> povray %.6f strale %.6f" % (pts[i] + (p, q)))
                 shown += 1
+
+
+    if a.check and failed:
+        print("below their share: " + ", ".join(failed))
+        return 1
+    return 0
 
 
 if __name__ == "__main__":
