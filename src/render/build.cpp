@@ -471,6 +471,13 @@ class Builder {
                   " height field of \"" + h.file + "\"");
       const bool colour = img.channels >= 3;
       const bool indexed = !img.palette_index.empty();  // GIF: the palette index is the height
+      const bool red_green = h.format != "png" && h.format != "sys";
+      auto byte = [&](int x, int y, int c) -> std::uint32_t {  // the sample's top 8 bits
+        if (img.bits == 8) return img.sample(x, y, c);
+        if (img.bits == 16) return img.sample(x, y, c) >> 8;
+        const float v = img.float_sample(x, y, c);
+        return std::isfinite(v) ? std::uint32_t(std::clamp(v, 0.0f, 1.0f) * 255 + 0.5f) : 0;
+      };
       const float scale = img.is_float() ? 1.0f : 1.0f / float(img.max_value());
       auto sample = [&](int x, int y, int c) {
         return img.is_float() ? img.float_sample(x, y, c) : float(img.sample(x, y, c)) * scale;
@@ -484,7 +491,11 @@ class Builder {
             continue;
           }
           float r = sample(ix, y, 0);
-          if (colour) {
+          if (colour && red_green) {
+            // Colour (but PNG): red's top byte is the high byte of a 16-bit height, green's the
+            // low one (measured: PPM and Targa identical to povray's, JPEG 48 dB)
+            r = float(byte(ix, y, 0) * 256 + byte(ix, y, 1)) / 65535.0f;
+          } else if (colour) {
             float gr = sample(ix, y, 1), b = sample(ix, y, 2);
             if (!(r == gr && gr == b)) r = float(grey(r, gr, b));
           }
