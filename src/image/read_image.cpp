@@ -15,8 +15,8 @@ std::optional<std::string> allocate(SourceImage& out, long long width, long long
   if (width <= 0 || height <= 0) return "'" + path + "' holds an empty image";
   const std::uint64_t need =
       std::uint64_t(width) * std::uint64_t(height) * std::uint64_t(channels) * (bits / 8);
-  if (auto msg = util::too_big(need, "the " + std::to_string(width) + "x" +
-                                         std::to_string(height) + " image '" + path + "'"))
+  if (auto msg = util::too_big(need, "the " + std::to_string(width) + "x" + std::to_string(height) +
+                                         " image '" + path + "'"))
     return msg;
   out.width = int(width);
   out.height = int(height);

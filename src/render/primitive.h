@@ -50,8 +50,7 @@ struct Primitive {
 // the hit's uv is worked out only for uv-mapped pigments; `surface` (normal and ray) serves the
 // slope and aoi patterns.
 inline scene::Color pigment_at(const shading::Material& m, const shapes::Hit& h,
-                               const math::Vec3& p,
-                               const shading::SurfaceInfo* surface = nullptr) {
+                               const math::Vec3& p, const shading::SurfaceInfo* surface = nullptr) {
   return m.pigment->evaluate(p, m.pigment->needs_uv() ? h.shape->uv_of(h, p) : math::Vec2{},
                              surface);
 }

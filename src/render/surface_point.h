@@ -13,11 +13,11 @@ namespace strale::render {
 struct SurfacePoint {
   SurfacePoint(const math::Ray& ray, const shapes::Hit& h, const Primitive& prim)
       : hit(h), primitive(prim), material(prim.material_of(h.part)) {
+    surface = {h.normal, normalize(ray.direction)};
     p = ray.at(h.t);
     entering = dot(h.normal, ray.direction) < 0;
     geometric_normal = entering ? h.normal : -h.normal;  // the side facing the viewer
     normal = geometric_normal;  // normal { } will perturb this one only
-    surface = {h.normal, normalize(ray.direction)};
   }
 
   // The pigment's colour with filter and transmit at p.
@@ -33,7 +33,8 @@ struct SurfacePoint {
   math::Vec3 geometric_normal;  // unit, toward the viewer
   math::Vec3 normal;            // the shading normal, unit, toward the viewer
   bool entering = true;         // the ray comes from outside the object
-  shading::SurfaceInfo surface;  // the hit's own normal and the ray, for slope and aoi
+  // The hit's own normal and the ray, for the slope and aoi patterns.
+  shading::SurfaceInfo surface;
 
  private:
   mutable std::optional<scene::Color> pigment_;

@@ -203,8 +203,8 @@ bool ImplicitParser::height_field(const Token& kw, scene::Object& o) {
     if (h.format.empty())
       in.fail(name_at, "height_field: cannot tell the image type of \"" + name +
                            "\" (write png, tga, ... before the file name)");
-    static const char* const kRead[] = {"png", "sys", "jpeg", "tga", "ppm", "pgm",
-                                        "gif", "tiff", "exr", "hdr"};
+    static const char* const kRead[] = {"png", "sys", "jpeg", "tga", "ppm",
+                                        "pgm", "gif", "tiff", "exr", "hdr"};
     if (std::find_if(std::begin(kRead), std::end(kRead),
                      [&](const char* f) { return h.format == f; }) == std::end(kRead)) {
       // A format Strale does not read (pot, iff), so the file is not needed: kept as written

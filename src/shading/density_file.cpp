@@ -85,8 +85,8 @@ double DensityFile::value(const math::Vec3& p, int interpolate) const {
   }
   auto lerp = [](double a, double b, double t) { return a + (b - a) * t; };
   auto row = [&](long y, long z) { return lerp(voxel(ix, y, z), voxel(ix + 1, y, z), tx); };
-  return lerp(lerp(row(iy, iz), row(iy + 1, iz), ty), lerp(row(iy, iz + 1), row(iy + 1, iz + 1), ty),
-              tz);
+  return lerp(lerp(row(iy, iz), row(iy + 1, iz), ty),
+              lerp(row(iy, iz + 1), row(iy + 1, iz + 1), ty), tz);
 }
 
 }  // namespace strale::shading

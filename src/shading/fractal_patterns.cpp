@@ -60,7 +60,8 @@ double fractal_value(PatternKind k, const scene::PatternParams& q, const math::V
   const int exponent = std::max(2, int(q.exponent));
   // mandel: z starts at the point, c is the point; julia: z the point, c the parameter.
   Complex z = point;
-  Complex c = k == PatternKind::Julia || (k == PatternKind::Magnet && q.magnet_julia) ? param : point;
+  Complex c =
+      k == PatternKind::Julia || (k == PatternKind::Magnet && q.magnet_julia) ? param : point;
   if (k == PatternKind::Magnet && !q.magnet_julia) z = 0;
   // The least |z| counts the starting point, except magnet mandel's 0 (measured: interior 1 at
   // its centre <1.693285, 0.69524> gives 5.49e-7).
@@ -86,8 +87,8 @@ double fractal_value(PatternKind k, const scene::PatternParams& q, const math::V
     const bool out = k == PatternKind::Magnet ? std::norm(z) > 1e4 || std::norm(z - one) < 1e-4
                                               : std::norm(z) > 4;
     if (out) {
-      return wrap(orbit_value(q.exterior_type, q.exterior_factor, z, double(n) / max, min_abs,
-                              false));
+      return wrap(
+          orbit_value(q.exterior_type, q.exterior_factor, z, double(n) / max, min_abs, false));
     }
   }
   return wrap(orbit_value(q.interior_type, q.interior_factor, z, 1, min_abs, true));

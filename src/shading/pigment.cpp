@@ -69,8 +69,8 @@ void Pigment::compile_pattern(const scene::Pigment& source, const PigmentContext
   auto warn = [&](const std::string& what) {
     if (context.warn) context.warn(what + " (at " + source.where.str() + ")");
   };
-  drawn_ = pattern_is_drawn(kind_) || (kind_ == scene::PatternKind::Tiling &&
-                                        tiling_is_drawn(source.params.tiling_type));
+  drawn_ = pattern_is_drawn(kind_) ||
+           (kind_ == scene::PatternKind::Tiling && tiling_is_drawn(source.params.tiling_type));
   if (!drawn_)
     warn(std::string("pigment pattern '") + pattern_name(kind_) +
          (kind_ == scene::PatternKind::Tiling

@@ -81,9 +81,9 @@ class Pigment {
   std::vector<std::unique_ptr<Pigment>> entries_;
   std::unique_ptr<Pigment> inner_;  // pigment_pattern's pigment
   std::shared_ptr<const scene::ImageMap> image_map_;
-  std::shared_ptr<const ImageTexture> image_;  // image_map's, or image_pattern's
+  std::shared_ptr<const ImageTexture> image_;   // image_map's, or image_pattern's
   std::shared_ptr<const DensityFile> density_;  // density_file's voxels
-  std::function<bool(const Vec3&)> inside_;      // the object pattern's object
+  std::function<bool(const Vec3&)> inside_;     // the object pattern's object
 };
 
 }  // namespace strale::shading

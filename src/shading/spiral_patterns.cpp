@@ -14,8 +14,12 @@ double wrap(double v) {
   return w < 0 ? w + 1 : w;
 }
 
-double frac(double v) { return v - std::floor(v); }
-double triangle(double v) { return v < 0.5 ? 2 * v : 2 - 2 * v; }
+double frac(double v) {
+  return v - std::floor(v);
+}
+double triangle(double v) {
+  return v < 0.5 ? 2 * v : 2 - 2 * v;
+}
 
 // The distance from the z axis, and r + arms turns + z.
 void spiral(const scene::PatternParams& q, const math::Vec3& p, double& r, double& along) {
@@ -46,7 +50,8 @@ double quilted_value(const scene::PatternParams& q, const math::Vec3& p) {
   if (!(len > 0)) return 0;
   const double l1 = std::fabs(x) + std::fabs(y) + std::fabs(z);
   const double s = 2 * len, r = 2 - s;
-  const double curve = s * s * s * s + 3 * q.control0 * s * s * r * r + 3 * q.control1 * s * s * s * r;
+  const double curve =
+      s * s * s * s + 3 * q.control0 * s * s * r * r + 3 * q.control1 * s * s * s * r;
   // A negative curve (a negative control) shows its magnitude (measured: control0 -0.5).
   return wrap(std::fabs(l1 / len * curve / (24 * std::sqrt(3.0))));
 }

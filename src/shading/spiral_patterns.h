@@ -1,5 +1,6 @@
-// POV-Ray 3.7's spiral1, spiral2 and quilted patterns, measured against povray through pattern-function probes
-// (tests/pattern_probes/spiral*.pov, quilted*.pov, scripts/pattern-probe.py).
+// POV-Ray 3.7's spiral1, spiral2 and quilted patterns, measured against povray through
+// pattern-function probes (tests/pattern_probes/spiral*.pov, quilted*.pov,
+// scripts/pattern-probe.py).
 #pragma once
 
 #include "math/vec.h"

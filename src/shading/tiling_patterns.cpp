@@ -5,7 +5,9 @@
 
 namespace strale::shading {
 
-bool tiling_is_drawn(int type) { return type == 1; }
+bool tiling_is_drawn(int type) {
+  return type == 1;
+}
 
 double tiling_value(const scene::PatternParams& q, const math::Vec3& p) {
   if (q.tiling_type != 1) return 0.5;

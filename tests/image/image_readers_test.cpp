@@ -26,7 +26,9 @@ fs::path folder() {
   return dir;
 }
 
-std::string file(const std::string& name) { return (folder() / name).string(); }
+std::string file(const std::string& name) {
+  return (folder() / name).string();
+}
 
 // Checks every pixel against the reference: `channel(p, c)` is what sample c should hold
 // (0..255 scale), within tol.
@@ -43,8 +45,12 @@ void expect_pixels(const SourceImage& img, int channels, int bits, double tol,
             << "pixel " << x << "," << y << " channel " << c;
 }
 
-double rgb(const ti::Rgb8& p, int c) { return c == 0 ? p.r : c == 1 ? p.g : p.b; }
-double green(const ti::Rgb8& p, int) { return p.g; }
+double rgb(const ti::Rgb8& p, int c) {
+  return c == 0 ? p.r : c == 1 ? p.g : p.b;
+}
+double green(const ti::Rgb8& p, int) {
+  return p.g;
+}
 
 }  // namespace
 
@@ -110,11 +116,13 @@ TEST(ImageReaders, OpenExrAndRadianceHdrAsLinearFloats) {
   SourceImage img;
   ASSERT_FALSE(read_image_source(file("t.exr"), "exr", img));
   // Half floats: 11 significant bits; values up to 4 (brighter than white).
-  expect_pixels(img, 3, 32, 4 * 255 / 1024.0, [](const ti::Rgb8& p, int c) { return 4 * rgb(p, c); });
+  expect_pixels(img, 3, 32, 4 * 255 / 1024.0,
+                [](const ti::Rgb8& p, int c) { return 4 * rgb(p, c); });
   ASSERT_TRUE(ti::write_hdr(file("t.hdr"), W, H, 4));
   ASSERT_FALSE(read_image_source(file("t.hdr"), "hdr", img));
   // RGBE: 8 bits of mantissa shared by the three channels.
-  expect_pixels(img, 3, 32, 4 * 255 / 128.0, [](const ti::Rgb8& p, int c) { return 4 * rgb(p, c); });
+  expect_pixels(img, 3, 32, 4 * 255 / 128.0,
+                [](const ti::Rgb8& p, int c) { return 4 * rgb(p, c); });
 }
 
 TEST(ImageReaders, DamagedTruncatedAndMislabelledFilesAreErrorsNamingTheFile) {

@@ -27,7 +27,8 @@ Rgb8 reference_pixel(int x, int y, int w, int h) {
 bool write_ppm(const std::string& path, int w, int h, bool ascii, bool grey, int maxval) {
   std::ofstream out(path, std::ios::binary);
   out << (grey ? (ascii ? "P2" : "P5") : (ascii ? "P3" : "P6")) << "\n# test\n"
-      << w << " " << h << "\n" << maxval << "\n";
+      << w << " " << h << "\n"
+      << maxval << "\n";
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       Rgb8 p = reference_pixel(x, y, w, h);

@@ -7,8 +7,8 @@
 #include <memory>
 
 // jpeglib.h needs size_t and FILE declared before it.
-#include <jpeglib.h>
 #include <jerror.h>
+#include <jpeglib.h>
 
 #include "image/readers/readers.h"
 
@@ -64,8 +64,8 @@ std::optional<std::string> read_jpeg(const std::string& path, SourceImage& out) 
   }
   info.out_color_space = info.num_components == 1 ? JCS_GRAYSCALE : JCS_RGB;
   jpeg_start_decompress(&info);
-  if (auto msg = allocate(img, info.output_width, info.output_height, info.output_components, 8,
-                          path)) {
+  if (auto msg =
+          allocate(img, info.output_width, info.output_height, info.output_components, 8, path)) {
     refused = *msg;
     std::longjmp(err.jump, 1);
   }

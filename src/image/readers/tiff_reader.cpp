@@ -30,7 +30,9 @@ int on_error(TIFF*, void* user, const char*, const char* fmt, va_list ap) {
   }
   return 1;
 }
-int on_warning(TIFF*, void*, const char*, const char*, va_list) { return 1; }
+int on_warning(TIFF*, void*, const char*, const char*, va_list) {
+  return 1;
+}
 
 struct CloseTiff {
   void operator()(TIFF* t) const { TIFFClose(t); }
