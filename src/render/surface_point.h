@@ -43,7 +43,8 @@ struct SurfacePoint {
   math::Vec3 geometric_normal;  // unit, toward the viewer
   math::Vec3 normal;            // the shading normal, unit, toward the viewer
   bool entering = true;         // the ray comes from outside the object
-  shading::SurfaceInfo surface;  // the hit's own normal and the ray, for slope and aoi
+  // The hit's own normal and the ray, for the slope and aoi patterns.
+  shading::SurfaceInfo surface;
 
  private:
   // The object's texture, or its interior_texture where the ray meets the surface from inside.

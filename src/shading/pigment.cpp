@@ -6,6 +6,7 @@
 #include "shading/image_map.h"
 #include "shading/pattern.h"
 #include "shading/surface_patterns.h"
+#include "shading/tiling_patterns.h"
 
 namespace strale::shading {
 
@@ -67,8 +68,14 @@ void Pigment::compile_pattern(const scene::Pigment& source, const PigmentContext
   auto warn = [&](const std::string& what) {
     if (context.warn) context.warn(what + " (at " + source.where.str() + ")");
   };
-  drawn_ = pattern_is_drawn(kind_);
-  if (!drawn_) warn(std::string("pigment pattern '") + pattern_name(kind_) + "' (not drawn yet)");
+  drawn_ = pattern_is_drawn(kind_) ||
+           (kind_ == scene::PatternKind::Tiling && tiling_is_drawn(source.params.tiling_type));
+  if (!drawn_)
+    warn(std::string("pigment pattern '") + pattern_name(kind_) +
+         (kind_ == scene::PatternKind::Tiling
+              ? " " + std::to_string(source.params.tiling_type) + "'"
+              : std::string("'")) +
+         " (not drawn yet)");
   warps_ = PatternWarps(source, !takes_own_turbulence(kind_));
   noise_ = NoiseSettings::of(source, context.noise_generator);
   params_ = source.params;
