@@ -85,4 +85,23 @@ const Interior& InteriorStack::medium_without(const Interior* i) const {
   return kVacuum;
 }
 
+Crossing crossing_at(const Interior* obj, bool by_side, const InteriorStack& media) {
+  Crossing c;
+  // Entering or leaving: POV-Ray decides by the interiors the ray is in, not by the side of
+  // the surface (measured: a camera above a mirrored height field is inside its solid but
+  // outside its box, starts in air, and enters the glass at the surface). Objects without an
+  // interior of their own go by the side.
+  c.entering = obj == &kVacuum ? by_side : !media.contains(obj);
+  c.n_from = c.entering ? media.medium().ior : obj->ior;
+  c.n_to = c.entering ? obj->ior : media.medium_without(obj).ior;
+  c.fresnel_ior = c.entering ? c.n_to / c.n_from : c.n_from / c.n_to;
+  // Measured: a ray leaving an object while it is still inside another (any object around it,
+  // with an interior of its own or not, around the camera or not) takes no fresnel reflection
+  // there in POV-Ray 3.7, as if both sides had the object's index: a glass ball inside a
+  // hollow sphere shows only its outer fresnel reflection; refraction and total internal
+  // reflection keep the true pair (tests/render/core_test.cpp, FresnelLeavingANestedObject).
+  if (!c.entering && media.depth() > 1) c.fresnel_ior = 1;
+  return c;
+}
+
 }  // namespace strale::render

@@ -109,6 +109,8 @@ class InteriorStack {
   void remove(const Interior* i);
   // The medium the ray would be in once it left `i`.
   const Interior& medium_without(const Interior* i) const;
+  // How many interiors the ray is in.
+  int depth() const { return n_; }
 
  private:
   struct Entry {
@@ -119,5 +121,14 @@ class InteriorStack {
   int n_ = 0;
   int solids_ = 0;
 };
+
+// A ray meeting the surface of an object whose interior is `obj` (kVacuum if it has none of
+// its own; `by_side` then says whether the ray comes from outside), inside `media`.
+struct Crossing {
+  bool entering;
+  double n_from, n_to;  // the indices of refraction on the ray's side and beyond
+  double fresnel_ior;   // the ratio fresnel reflection takes (>= 1, either way through)
+};
+Crossing crossing_at(const Interior* obj, bool by_side, const InteriorStack& media);
 
 }  // namespace strale::render

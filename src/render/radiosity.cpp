@@ -86,7 +86,7 @@ IrradianceSample Radiosity::gather(Tracer& tr, const SurfacePoint& sp, const Vec
   const Strata S(count);
   const LocalFrame F(n);
   const uint64_t key = point_key(sp.p);
-  const Vec3 origin = sp.p + sp.geometric_normal * spawn_epsilon(sp.p);
+  const Vec3 origin = sp.p + sp.offset_normal * spawn_epsilon(sp.p);
   const int M = S.m, N = S.n;
   // Radiance and distance per stratum, ring by ring, for the gradients (not thread_local:
   // the rays below gather samples of their own).

@@ -47,10 +47,10 @@ Rgb Tracer::shade_textured(const Ray& ray, const SurfacePoint& sp, int level, do
   const double bailout = scene_.settings.adc_bailout;
   // The media on both sides, as shade() finds them.
   const Interior* obj = sp.primitive.interior;
-  const bool entering = obj == &kVacuum ? sp.entering : !media.contains(obj);
-  const double n_from = entering ? media.medium().ior : obj->ior;
-  const double n_to = entering ? obj->ior : media.medium_without(obj).ior;
-  const double ior_ratio = entering ? n_to / n_from : n_from / n_to;
+  const Crossing cross = crossing_at(obj, sp.entering, media);
+  const bool entering = cross.entering;
+  const double n_from = cross.n_from, n_to = cross.n_to;
+  const double ior_ratio = cross.fresnel_ior;
 
   // Ambient light, once for the point: radiosity's gathered light (render/radiosity.h weighs
   // its rays by the stand-in finish's diffuse, which is the layers' largest), or the scene's.
@@ -114,7 +114,7 @@ Rgb Tracer::shade_textured(const Ray& ray, const SurfacePoint& sp, int level, do
       ++st.reflected;
       const Vec3 dir = ray.direction + nk * (2 * cos_i);
       TraceResult rr =
-          trace(Ray{p + nk * spawn_epsilon(p), dir}, level + 1, wr, st, RayKind::Reflected, &media);
+          trace(Ray{p + sp.offset_normal * spawn_epsilon(p), dir}, level + 1, wr, st, RayKind::Reflected, &media);
       col += refl * rr.color;
     }
 
@@ -132,7 +132,7 @@ Rgb Tracer::shade_textured(const Ray& ray, const SurfacePoint& sp, int level, do
         else
           tdir = normalize(ray.direction * eta + n0 * (eta * cos_i - std::sqrt(k)));
       }
-      const Vec3 e = n0 * spawn_epsilon(p);
+      const Vec3 e = sp.offset_normal * spawn_epsilon(p);
       TraceResult tr;
       if (total_reflection) {
         ++st.reflected;

@@ -17,6 +17,11 @@ struct SurfacePoint {
     entering = dot(h.normal, ray.direction) < 0;
     geometric_normal = entering ? h.normal : -h.normal;  // the side facing the viewer
     normal = geometric_normal;
+    // A blended normal can lie far from the surface's own (a height field's wall keeps a
+    // nearly vertical one): rays leave by the surface's own side, or they find it again.
+    offset_normal = geometric_normal;
+    if (h.flat.x != 0 || h.flat.y != 0 || h.flat.z != 0)
+      offset_normal = dot(h.flat, ray.direction) < 0 ? h.flat : -h.flat;
     surface = {h.normal, normalize(ray.direction)};
     // normal { } perturbs the shading normal only, on the viewer's side (measured: a plane
     // seen from below tilts as POV-Ray's does only so).
@@ -42,6 +47,8 @@ struct SurfacePoint {
   math::Vec3 p;
   math::Vec3 geometric_normal;  // unit, toward the viewer
   math::Vec3 normal;            // the shading normal, unit, toward the viewer
+  math::Vec3 offset_normal;     // the surface's own normal toward the viewer: spawned rays
+                                // start off the surface along it (reflected) or against it
   bool entering = true;         // the ray comes from outside the object
   // The hit's own normal and the ray, for the slope and aoi patterns.
   shading::SurfaceInfo surface;

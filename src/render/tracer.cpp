@@ -268,17 +268,11 @@ Rgb Tracer::shade(const Ray& ray, const SurfacePoint& sp, int level, double weig
     refl_dir -= sp.geometric_normal * (2 * below);
   // The media on both sides of this surface, from the ray's side.
   const Interior* obj = sp.primitive.interior;
-  // Entering or leaving: POV-Ray decides by the interiors the ray is in, not by the side of
-  // the surface (measured: a camera above a mirrored height field is inside its solid but
-  // outside its box, starts in air, and enters the glass at the surface). Objects without an
-  // interior of their own go by the side.
-  const bool entering = obj == &kVacuum ? sp.entering : !media.contains(obj);
-  const double n_from = entering ? media.medium().ior : obj->ior;
-  const double n_to = entering ? obj->ior : media.medium_without(obj).ior;
+  const Crossing cross = crossing_at(obj, sp.entering, media);
+  const bool entering = cross.entering;
+  const double n_from = cross.n_from, n_to = cross.n_to;
 
-  Rgb refl = mat.reflective
-                 ? shading::reflectivity(fin, cos_i, entering ? n_to / n_from : n_from / n_to, pig)
-                 : Rgb{};
+  Rgb refl = mat.reflective ? shading::reflectivity(fin, cos_i, cross.fresnel_ior, pig) : Rgb{};
   // The transmitted direction; under total internal reflection all the light goes the mirror
   // way: one ray of weight 1, whatever the reflection, filter and transmit amounts (measured:
   // tests/golden/scenes/total_internal_reflection.pov, a glass block whose sides reflect
@@ -300,7 +294,7 @@ Rgb Tracer::shade(const Ray& ray, const SurfacePoint& sp, int level, double weig
     double w = weight * mirror.max();
     if (w >= bailout) {
       ++st.reflected;
-      Vec3 e = sp.geometric_normal * spawn_epsilon(p);
+      Vec3 e = sp.offset_normal * spawn_epsilon(p);
       TraceResult rr = trace(Ray{p + e, refl_dir}, level + 1, w, st, RayKind::Reflected, &media);
       col += mirror * rr.color;
       if (total) alpha = 1 - transmit_all * (1 - rr.alpha);
@@ -310,7 +304,7 @@ Rgb Tracer::shade(const Ray& ray, const SurfacePoint& sp, int level, double weig
     double w = weight * tf.max();
     if (w >= bailout) {
       ++st.refracted;
-      Vec3 e = sp.geometric_normal * spawn_epsilon(p);
+      Vec3 e = sp.offset_normal * spawn_epsilon(p);
       // Through the surface the ray enters the object's medium or leaves it.
       InteriorStack next = media;
       if (entering)

@@ -9,20 +9,48 @@ namespace strale::shapes {
 
 namespace {
 
-// The grid's normal at a sample, from central differences (one-sided at the edges), in the
-// height field's own space.
-Vec3 grid_normal(const HeightGrid& g, int ix, int iz) {
-  int x0 = std::max(ix - 1, 0), x1 = std::min(ix + 1, g.nx - 1);
-  int z0 = std::max(iz - 1, 0), z1 = std::min(iz + 1, g.nz - 1);
-  double dx = (x1 - x0) / double(g.nx - 1), dz = (z1 - z0) / double(g.nz - 1);
-  double sx = (g.at(x1, iz) - g.at(x0, iz)) / dx;
-  double sz = (g.at(ix, z1) - g.at(ix, z0)) / dz;
-  return normalize(Vec3(-sx, 1, -sz));
-}
-
 // The corners of a cell's two triangles, as offsets (dx, dz) from its (0, 0) corner: the upper
 // half (x above z) is (0,0) (1,1) (1,0), the lower (0,0) (0,1) (1,1).
 constexpr int kCorner[2][3][2] = {{{0, 0}, {0, 1}, {1, 1}}, {{0, 0}, {1, 1}, {1, 0}}};
+
+// Heights as POV-Ray keeps them: 16-bit levels.
+constexpr double kLevels = 65535;
+
+// The smooth normal at a sample as POV-Ray 3.7 makes it (measured, tests/shapes/
+// height_field_test.cpp): in the grid's own units (a cell is 1 wide, a height level 1 high)
+// the unit normals of the six triangles around the sample are summed, the sum is made unit
+// length and kept as whole multiples of 1/32767, cut toward zero. Steep walls thereby keep
+// nearly vertical normals at their top and bottom (the sum of flat and wall normals points
+// 45 degrees in level units, almost straight up once the levels are scaled down), and gentle
+// slopes take stepped normals.
+Vec3 level_normal(const HeightGrid& g, int ix, int iz) {
+  // POV-Ray keeps whole levels, cut down (a function's 0.05 is level 3276): the slopes, and
+  // so the cut normals, follow them. The small allowance keeps a float's 16-bit level whole.
+  auto corner = [&](int x, int z) {
+    return Vec3(x, std::floor(double(g.at(x, z)) * kLevels + 1e-3), z);
+  };
+  Vec3 sum;
+  auto add = [&](int cx, int cz, int k) {
+    if (cx < 0 || cz < 0 || cx >= g.nx - 1 || cz >= g.nz - 1) return;
+    for (int upper = 0; upper < 2; ++upper) {
+      if (k >= 0 && k != upper) continue;
+      const auto& c = kCorner[upper];
+      Vec3 a = corner(cx + c[0][0], cz + c[0][1]), b = corner(cx + c[1][0], cz + c[1][1]),
+           d = corner(cx + c[2][0], cz + c[2][1]);
+      Vec3 n = cross(b - a, d - a);
+      if (n.y < 0) n = -n;
+      if (length_squared(n) > 0) sum += normalize(n);
+    }
+  };
+  add(ix - 1, iz - 1, -1);  // the sample is this cell's (1, 1) corner: both halves
+  add(ix, iz, -1);          // its (0, 0) corner: both
+  add(ix - 1, iz, 1);       // its (1, 0) corner: the upper half only
+  add(ix, iz - 1, 0);       // its (0, 1) corner: the lower half only
+  if (length_squared(sum) == 0) return {0, 1, 0};
+  const Vec3 n = normalize(sum) * 32767;
+  return {std::trunc(n.x), std::trunc(n.y), std::trunc(n.z)};
+}
+
 
 Ray nudged(const Ray& ray) {
   double scale = 1e-9 * (1 + length(ray.origin));
@@ -203,11 +231,14 @@ Hit HeightField::make_hit(double t, int ix, int iz, bool upper, double u, double
   flat = to_world_.normal(flat);
   h.normal = length(flat) > 0 ? normalize(flat) : Vec3(0, 1, 0);
   if (smooth_) {
+    h.flat = h.normal;
+    // The corners' normals taken to world space and blended there (blending in level units
+    // would let a near-vertical corner's large y outweigh the others: measured).
     const double w[3] = {1 - u - v, u, v};
     Vec3 n;
     for (int k = 0; k < 3; ++k) {
-      Vec3 c = to_world_.normal(
-          grid_normal(grid_, ix + kCorner[upper][k][0], iz + kCorner[upper][k][1]));
+      Vec3 c = level_normal(grid_, ix + kCorner[upper][k][0], iz + kCorner[upper][k][1]);
+      c = to_world_.normal(Vec3(c.x * sx, c.y * kLevels, c.z * sz));
       n += (length(c) > 0 ? normalize(c) : Vec3(0, 1, 0)) * w[k];
     }
     if (length_squared(n) > 0) h.normal = normalize(n);

@@ -36,6 +36,10 @@ struct Hit {
   // meshes interpolate anyway.
   const math::Transform* frame = nullptr;
   Vec2 uv;
+  // The surface's own normal (world, unit, same side as `normal`) where `normal` is blended
+  // from corner normals (smooth height fields), for moving spawned rays off the surface; zero
+  // where `normal` is the surface's own.
+  Vec3 flat;
 };
 
 enum class ShapeKind {

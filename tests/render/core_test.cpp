@@ -72,6 +72,33 @@ box { <-50, -0.5, -50>, <50, 0.5, 50> pigment { rgbt 1 } finish { ambient 0 diff
   EXPECT_NEAR(trace(*rs, ray).r * 20 - 10, x, 1e-4);
 }
 
+// Measured with POV-Ray 3.7 (16-bit PNG, File_Gamma 1): a glass ball (ior 1.5) on the axis of a
+// red emitting wall behind the camera shows its outer fresnel reflection and, from inside, the
+// one off its far side; inside another object (one around the camera or not, with an interior
+// of its own or not) the inner one is missing, only reflection's minimum stays there.
+TEST(NestedInteriors, FresnelLeavingANestedObject) {
+  auto centre = [](const std::string& reflection, const std::string& around) {
+    auto rs = build(R"(
+global_settings { assumed_gamma 1 max_trace_level 10 }
+camera { location <0, 0, -5> look_at 0 }
+sphere { 0, 1.5 pigment { rgbf 1 } finish { ambient 0 diffuse 0 reflection { )" +
+                    reflection + R"( } } interior { ior 1.5 } }
+plane { z, -10 pigment { rgb <1, 0, 0> } finish { ambient 1 diffuse 0 } }
+)" + around);
+    return trace(*rs, Ray{{0, 0, -5}, {0, 0, 1}}).r;
+  };
+  const std::string wide = "sphere { 0, 100 hollow pigment { rgbt 1 } }";
+  EXPECT_NEAR(centre("0, 1 fresnel", ""), 0.08, 5e-4);
+  EXPECT_NEAR(centre("0.1, 1 fresnel", ""), 0.27201, 5e-4);
+  EXPECT_NEAR(centre("0, 1 fresnel", wide), 0.03999, 5e-4);
+  EXPECT_NEAR(centre("0.1, 1 fresnel", wide), 0.236, 5e-4);
+  EXPECT_NEAR(centre("0, 1 fresnel",
+                     "sphere { 0, 3 hollow pigment { rgbt 1 } interior { ior 1.2 } }"),
+              0.01234, 5e-4);
+  // Reflection without fresnel is taken inside either way.
+  EXPECT_NEAR(centre("0.2", wide), centre("0.2", ""), 1e-12);
+}
+
 TEST(AreaLight, DiscLightPenumbraHasTheWidthOfSimilarTriangles) {
   // A disc light of radius R at height H; an opaque half-plane (x < 0) at height h, unseen by
   // the camera. On the floor the penumbra spans |x| < R h / (H - h).

@@ -96,5 +96,50 @@ TEST(HeightField, BoundsHoldEveryDrawnTriangle) {
     }
 }
 
+// POV-Ray 3.7's smooth normals, measured with trace() on `height_field { function N, N { f }
+// smooth }` (the probe scenes in tests/render/probes/height_field_normals.pov and
+// docs/shapes.md): the grid is f at x = ix / (N - 1), the same along z.
+struct NormalCase {
+  const char* name;
+  int n;
+  double (*f)(double);
+  double x, z;   // where the vertical ray meets the unit square
+  double nx, ny; // POV-Ray's normal there (nz = 0)
+};
+
+TEST(HeightField, SmoothNormalsAsPovRayMakesThem) {
+  const NormalCase cases[] = {
+      {"x", 9, [](double x) { return x; }, 0.4321, 0.4123, -0.799982, 0.600023},
+      {"0.3 x", 9, [](double x) { return 0.3 * x; }, 0.4321, 0.4123, -0.294069, 0.955784},
+      {"0.1 x", 9, [](double x) { return 0.1 * x; }, 0.4321, 0.4123, -0.099498, 0.995038},
+      {"0.1 x", 65, [](double x) { return 0.1 * x; }, 0.4321, 0.4123, -0.099803, 0.995007},
+      {"x", 257, [](double x) { return x; }, 0.4321, 0.4123, -0.709853, 0.704350},
+      {"x x", 9, [](double x) { return x * x; }, 0.5626, 0.4, -0.755509, 0.655138},
+      {"step", 9, [](double x) { return x > 0.5 ? 1.0 : 0.0; }, 0.4999, 0.4, -0.000122, 1},
+      {"step", 9, [](double x) { return x > 0.5 ? 1.0 : 0.0; }, 0.5626, 0.4, -0.000122, 1},
+      {"kink", 9, [](double x) { return x > 0.4 ? x - 0.4 : 0.0; }, 0.4999, 0.4, -0.706685,
+       0.707528},
+      {"4 x", 65, [](double x) { return std::min(4 * x, 1.0); }, 0.125, 0.41, -0.976897, 0.213709},
+      {"32 x", 65, [](double x) { return std::min(32 * x, 1.0); }, 0.015625, 0.41, -1, 0},
+      {"64 x", 65, [](double x) { return std::min(64 * x, 1.0); }, 0.0078125, 0.41, -0.707452,
+       0.706761},
+  };
+  for (const NormalCase& c : cases) {
+    HeightGrid g;
+    g.nx = g.nz = c.n;
+    for (int iz = 0; iz < c.n; ++iz)
+      for (int ix = 0; ix < c.n; ++ix) g.height.push_back(float(c.f(ix / double(c.n - 1))));
+    HeightField hf(g, math::Transform{}, true, 0);
+    Hit h;
+    ASSERT_TRUE(hf.intersect(Ray{{c.x, 5, c.z}, {0, -1, 0}}, kMinT, BBox::kInf, h)) << c.name;
+    // POV-Ray's heights are 16-bit levels: the last digits of its normals follow them.
+    EXPECT_NEAR(h.normal.x, c.nx, 2e-5) << c.name << " on " << c.n << " at " << c.x;
+    EXPECT_NEAR(h.normal.y, c.ny, 2e-5) << c.name << " on " << c.n << " at " << c.x;
+    EXPECT_NEAR(h.normal.z, 0, 1e-9) << c.name;
+    // The surface's own normal stays with the hit, for rays leaving it.
+    EXPECT_NEAR(length(h.flat), 1, 1e-12) << c.name;
+  }
+}
+
 }  // namespace
 }  // namespace strale::shapes
