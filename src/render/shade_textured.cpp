@@ -106,13 +106,13 @@ Rgb Tracer::shade_textured(const Ray& ray, const SurfacePoint& sp, int level, do
       c += lits[k].lit.highlight;
       col += above[k] * c;
       if (!layer.reflective || level >= max_level) continue;
-      const Vec3& nk = lits[k].normal;
+      const Vec3& nk = bounce_normal(lits[k].normal, sp, ray.direction);
       const double cos_i = dot(-ray.direction, nk);
       const Rgb refl = shading::reflectivity(fin, cos_i, ior_ratio, pig);
       const double wr = weight * w * above[k].max() * refl.max();
       if (refl.is_zero() || wr < bailout) continue;
       ++st.reflected;
-      const Vec3 dir = ray.direction + nk * (2 * cos_i);
+      const Vec3 dir = mirror_direction(ray.direction, nk, sp);
       TraceResult rr =
           trace(Ray{p + sp.offset_normal * spawn_epsilon(p), dir}, level + 1, wr, st, RayKind::Reflected, &media);
       col += refl * rr.color;
@@ -120,7 +120,7 @@ Rgb Tracer::shade_textured(const Ray& ray, const SurfacePoint& sp, int level, do
 
     // What the layers let through goes on through the surface (refracted by the interior).
     if (!att.is_zero() && level < max_level && weight * w * att.max() >= bailout) {
-      const Vec3& n0 = n > 0 ? lits[0].normal : sp.normal;
+      const Vec3& n0 = bounce_normal(n > 0 ? lits[0].normal : sp.normal, sp, ray.direction);
       const double cos_i = dot(-ray.direction, n0);
       const double eta = n_from / n_to;
       Vec3 tdir = ray.direction;
@@ -136,8 +136,8 @@ Rgb Tracer::shade_textured(const Ray& ray, const SurfacePoint& sp, int level, do
       TraceResult tr;
       if (total_reflection) {
         ++st.reflected;
-        tr = trace(Ray{p + e, ray.direction + n0 * (2 * cos_i)}, level + 1, weight * w * att.max(),
-                   st, RayKind::Reflected, &media);
+        tr = trace(Ray{p + e, mirror_direction(ray.direction, n0, sp)}, level + 1,
+                   weight * w * att.max(), st, RayKind::Reflected, &media);
       } else {
         ++st.refracted;
         InteriorStack next = media;

@@ -74,4 +74,22 @@ inline math::Vec3 layer_normal(const shading::Material& layer, const SurfacePoin
   return bumps ? sp.perturbed(*bumps) : sp.geometric_normal;
 }
 
+// The normal that mirror and refracted rays take for a shading normal n: a perturbed normal
+// tilted past the ray does not turn them; POV-Ray takes the surface's own normal then (lighting
+// keeps the perturbed one). Measured: tests/render/normal_test.cpp, MirrorRay.
+inline const math::Vec3& bounce_normal(const math::Vec3& n, const SurfacePoint& sp,
+                                       const math::Vec3& direction) {
+  return dot(n, direction) < 0 ? n : sp.geometric_normal;
+}
+
+// The mirror direction about nr (from bounce_normal); one that would go into the surface is
+// mirrored back out about the geometric normal, as POV-Ray does.
+inline math::Vec3 mirror_direction(const math::Vec3& direction, const math::Vec3& nr,
+                                   const SurfacePoint& sp) {
+  math::Vec3 r = direction + nr * (2 * dot(-direction, nr));
+  if (const double below = dot(r, sp.geometric_normal); below < 0)
+    r -= sp.geometric_normal * (2 * below);
+  return r;
+}
+
 }  // namespace strale::render

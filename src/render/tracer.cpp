@@ -257,15 +257,9 @@ Rgb Tracer::shade(const Ray& ray, const SurfacePoint& sp, int level, double weig
   const int max_level = scene_.settings.max_trace_level;
   const double bailout = scene_.settings.adc_bailout;
   if (level >= max_level || (!mat.reflective && transmit_all <= 0)) return col;
-  // A perturbed normal tilted past the ray does not turn the mirror (and refracted) rays:
-  // POV-Ray takes the surface's own normal for them (lighting keeps the perturbed one); one
-  // that sends the mirror ray into the surface has that ray mirrored back out about the
-  // geometric normal (measured: tests/render/normal_test.cpp, MirrorRay).
-  const Vec3& nr = dot(n, ray.direction) < 0 ? n : sp.geometric_normal;
+  const Vec3& nr = bounce_normal(n, sp, ray.direction);
   const double cos_i = dot(-ray.direction, nr);
-  Vec3 refl_dir = ray.direction + nr * (2 * cos_i);
-  if (const double below = dot(refl_dir, sp.geometric_normal); below < 0)
-    refl_dir -= sp.geometric_normal * (2 * below);
+  const Vec3 refl_dir = mirror_direction(ray.direction, nr, sp);
   // The media on both sides of this surface, from the ray's side.
   const Interior* obj = sp.primitive.interior;
   const Crossing cross = crossing_at(obj, sp.entering, media);

@@ -368,7 +368,8 @@ namespace {
 
 // normal_probe.py's scene through Strale's renderer: a mirror plane seen from straight above,
 // the sky encoding each reflected direction; returns the normal decoded from the middle pixel.
-Vec3 rendered_mirror_normal(const std::string& block) {
+// `layered`: the mirror is the bottom layer under a clear one (the layered-texture shader).
+Vec3 rendered_mirror_normal(const std::string& block, bool layered = false) {
   const std::string scene =
       "#version 3.7;\n"
       "global_settings { assumed_gamma 1.0 }\n"
@@ -380,7 +381,8 @@ Vec3 rendered_mirror_normal(const std::string& block) {
       "  [1 function { (z + 1) / 2 } color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }] } } }\n"
       "plane { y, 0 texture { pigment { rgb 0 } finish { ambient 0 diffuse 0 reflection 1 }\n"
       "  normal { " +
-      block + " } } }\n";
+      block + " } }" +
+      (layered ? " texture { pigment { rgbt 1 } finish { ambient 0 diffuse 0 } }" : "") + " }\n";
   image::Image img = render::test::render_text(scene, 1, 1);
   const image::Rgba& c = img.at(0, 0);
   // The image holds the sRGB-encoded output (POV-Ray 3.7's default File_Gamma).
@@ -412,6 +414,20 @@ TEST(MirrorRay, ThroughTheTracerAsPovray) {
   EXPECT_NEAR(n.y, 1, 2e-3);
   n = rendered_mirror_normal("gradient <1,1,0> 10.5");
   EXPECT_NEAR(n.x, -0.01016, 2e-3);
+}
+
+TEST(MirrorRay, LayeredTexturesTakeTheSameRule) {
+  // Measured with the mirror as the bottom layer under a clear one: povray reads back the
+  // same normals as for the plain texture.
+  Vec3 n = rendered_mirror_normal("gradient x 1", true);
+  EXPECT_NEAR(n.x, -0.13217, 2e-3);
+  EXPECT_NEAR(n.y, 0.99123, 2e-3);
+  n = rendered_mirror_normal("gradient x 10", true);
+  EXPECT_NEAR(n.x, -0.6, 2e-3);
+  EXPECT_NEAR(n.y, 0.8, 2e-3);
+  n = rendered_mirror_normal("gradient <1,1,0> 11", true);
+  EXPECT_NEAR(n.x, 0, 2e-3);
+  EXPECT_NEAR(n.y, 1, 2e-3);
 }
 
 TEST(NormalFunctions, RipplesWavesAndQuiltedAsPovray) {
