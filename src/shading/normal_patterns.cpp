@@ -16,12 +16,10 @@ using math::Vec3;
 using scene::PatternKind;
 constexpr double kTwoPi = 2 * std::numbers::pi;
 
-// Amplitudes calibrated so that the noise patterns' slopes on a plane spread as POV-Ray 3.7's do
+// Wrinkles' amplitude, calibrated so that its slopes on a plane spread as POV-Ray 3.7's do
 // (tests/normal_probes/normal_stats.py: RMS slope per axis over a 20 x 20 area, and the mean
-// slope of wrinkles; the figures are in docs/textures.md). The fields are Strale's own
-// (vector_noise.h), so the bumps fall elsewhere than POV-Ray's.
-constexpr double kBumps = 1.09;
-constexpr double kDents = 1.5;
+// slope; the figures are in docs/textures.md). Its field is Strale's own (vector_noise.h), so
+// the wrinkles fall elsewhere than POV-Ray's; bumps and dents are POV-Ray's own.
 constexpr double kWrinkles = 0.647;  // and a mean of kWrinklesMean per axis
 constexpr double kWrinklesMean = 0.454;
 
@@ -120,11 +118,18 @@ bool has_normal_function(PatternKind k) {
 Vec3 normal_function(PatternKind k, const Vec3& p, const Vec3& n, const NormalFunctionParams& q) {
   switch (k) {
     case PatternKind::Bumps:
-      return vector_noise(p, q.noise_generator) * kBumps;
     case PatternKind::Dents: {
-      // Sparse dents: the vector noise weighted by the cube of a scalar noise.
-      double s = functions::internal::noise01(p.x, p.y, p.z, q.noise_generator);
-      return vector_noise(p, q.noise_generator) * (kDents * s * s * s);
+      // Measured (tests/normal_probes/fit_noise_normals.py, to the probe's 3e-6): bumps adds
+      // POV-Ray's vector noise (DNoise, the same for every noise_generator), dents the same
+      // times the cube of the generator's scalar noise.
+      double d[3];
+      functions::internal::dnoise(p.x, p.y, p.z, d);
+      double w = 1;
+      if (k == PatternKind::Dents) {
+        const double s = functions::internal::noise01(p.x, p.y, p.z, q.noise_generator);
+        w = s * s * s;
+      }
+      return Vec3{d[0], d[1], d[2]} * w;
     }
     case PatternKind::Wrinkles: {
       // Ten octaves of vector noise, and a mean that tilts every wrinkled surface the same way,

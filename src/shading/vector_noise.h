@@ -1,8 +1,7 @@
-// STAND-IN for POV-Ray's DNoise (its vector noise), used by the normal-only patterns (bumps,
-// dents, wrinkles). Built on functions/internal/noise.h's existing names only; the noise helper
-// (issue 15) adds POV-Ray's measured DNoise under a stable name in noise.h: swap this file's one
-// function for it then. Its values are Strale's own, not POV-Ray's (docs/textures.md gives the
-// statistics each normal pattern was calibrated to).
+// Wrinkles' field: a stand-in, since POV-Ray's wrinkles are not built on its DNoise
+// (measured, docs/textures.md) and their own field is not recovered yet. Built on
+// functions/internal/noise.h; its values are Strale's own, calibrated to povray's spread of
+// slopes (bumps and dents use POV-Ray's DNoise itself, normal_patterns.cpp).
 #pragma once
 
 #include "math/vec.h"

@@ -261,27 +261,27 @@ Spread spread(const std::string& block) {
 }  // namespace
 
 TEST(NormalFunctions, SlopesSpreadAsPovrays) {
-  // Strale's fields are its own (vector_noise.h stands in for POV-Ray's DNoise), calibrated so
-  // the RMS slope (and wrinkles' mean tilt) match povray's within 20%; povray's figures from
+  // Wrinkles' field is Strale's own (vector_noise.h), calibrated so the RMS slope and mean tilt
+  // match povray's within 20% (bumps and dents are POV-Ray's own now); povray's figures from
   // normal_stats.py at amount 0.5 (x / z): bumps 0.142 / 0.138, wrinkles 0.200 / 0.198 with
   // means -0.185 / -0.183, ripples 0.085 / 0.098, waves 0.175 / 0.174, dents 0.040 / 0.027.
   struct Case {
     const char* block;
-    double rms, mean;
+    double rms_x, rms_z, mean_x, mean_z, tolerance;  // relative, of the RMS
   };
   const Case cases[] = {
-      {"bumps 0.5", 0.140, 0},
-      {"wrinkles 0.5", 0.199, -0.184},
-      {"dents 0.5", 0.033, 0},
+      {"bumps 0.5", 0.142, 0.138, 0, 0, 0.02},
+      {"dents 0.5", 0.040, 0.027, 0, 0, 0.02},
+      {"wrinkles 0.5", 0.200, 0.198, -0.185, -0.183, 0.2},
   };
   for (const Case& c : cases) {
     Spread s = spread(c.block);
     std::printf("%-14s rms %.4f %.4f mean %+.4f %+.4f corr %.2f\n", c.block, s.rms_x, s.rms_z,
                 s.mean_x, s.mean_z, s.corr);
-    EXPECT_NEAR(s.rms_x, c.rms, 0.2 * c.rms) << c.block;
-    EXPECT_NEAR(s.rms_z, c.rms, 0.2 * c.rms) << c.block;
-    EXPECT_NEAR(s.mean_x, c.mean, 0.05) << c.block;
-    EXPECT_NEAR(s.mean_z, c.mean, 0.05) << c.block;
+    EXPECT_NEAR(s.rms_x, c.rms_x, c.tolerance * c.rms_x) << c.block;
+    EXPECT_NEAR(s.rms_z, c.rms_z, c.tolerance * c.rms_z) << c.block;
+    EXPECT_NEAR(s.mean_x, c.mean_x, 0.05) << c.block;
+    EXPECT_NEAR(s.mean_z, c.mean_z, 0.05) << c.block;
   }
 }
 
@@ -432,7 +432,8 @@ TEST(MirrorRay, LayeredTexturesTakeTheSameRule) {
 
 TEST(NormalFunctions, RipplesWavesAndQuiltedAsPovray) {
   // povray's normals (normal_at.py) at a few points: the measured wave sources, frequency and
-  // phase, number_of_waves, scaling and rotation; quilted's cushions with their controls.
+  // phase, number_of_waves, scaling and rotation; bumps and dents on POV-Ray's vector noise
+  // (fit_noise_normals.py); quilted's cushions with their controls.
   struct Case {
     const char* block;
     const char* settings;
@@ -466,6 +467,12 @@ TEST(NormalFunctions, RipplesWavesAndQuiltedAsPovray) {
       {"waves 1 rotate 30*x", "", 3.1, -0.6, {-0.26066, 0.96478, -0.03555}},
       {"checker 0.01 scale 0.5", "", 0.495, 0.2, {0.04557, 0.99896, 0.00001}},
       {"checker 0.01 scale 0.5", "", 0.99, 0.2, {0.00001, 1.00000, 0.00001}},
+      {"bumps 0.5", "", 0.3, 0.2, {-0.06916, 0.98681, -0.14635}},
+      {"bumps 0.5", "", -1.7, 2.4, {-0.00058, 0.98544, -0.17001}},
+      {"bumps 0.5", "", 3.1, -0.6, {0.29773, 0.91731, 0.26438}},
+      {"dents 0.8 scale 0.5", "", 0.3, 0.2, {-0.01254, 0.99990, 0.00634}},
+      {"dents 0.8 scale 0.5", "", -1.7, 2.4, {-0.01213, 0.99913, -0.03978}},
+      {"dents 0.8 scale 0.5", "", 3.1, -0.6, {-0.01138, 0.99991, -0.00681}},
       {"quilted 0.5", "", 0.3, 0.2, {-0.14456, 0.96544, -0.21685}},
       {"quilted 0.5", "", -1.7, 2.4, {-0.14023, 0.98763, -0.07012}},
       {"quilted 1 control0 0.3 control1 0.8 scale 0.4", "", 0.3, 0.2, {0.25817, 0.96610, 0.00001}},
