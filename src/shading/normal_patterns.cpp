@@ -6,7 +6,6 @@
 #include <numbers>
 
 #include "functions/internal/noise.h"
-#include "shading/vector_noise.h"
 
 namespace strale::shading {
 
@@ -16,12 +15,6 @@ using math::Vec3;
 using scene::PatternKind;
 constexpr double kTwoPi = 2 * std::numbers::pi;
 
-// Wrinkles' amplitude, calibrated so that its slopes on a plane spread as POV-Ray 3.7's do
-// (tests/normal_probes/normal_stats.py: RMS slope per axis over a 20 x 20 area, and the mean
-// slope; the figures are in docs/textures.md). Its field is Strale's own (vector_noise.h), so
-// the wrinkles fall elsewhere than POV-Ray's; bumps and dents are POV-Ray's own.
-constexpr double kWrinkles = 0.647;  // and a mean of kWrinklesMean per axis
-constexpr double kWrinklesMean = 0.454;
 
 // A hash to [0, 1) for the wave sources and facets' cells.
 double hash01(uint64_t x) {
@@ -132,13 +125,18 @@ Vec3 normal_function(PatternKind k, const Vec3& p, const Vec3& n, const NormalFu
       return Vec3{d[0], d[1], d[2]} * w;
     }
     case PatternKind::Wrinkles: {
-      // Ten octaves of vector noise, and a mean that tilts every wrinkled surface the same way,
-      // as POV-Ray's do (a mean slope of 0.32 along x and z on a plane y = 0 at amount 1).
+      // Measured (tests/normal_probes/fit_wrinkles.py, a regression on DNoise's octaves): ten
+      // octaves of the vector noise's absolute values, each at twice the frequency and half
+      // the weight; all positive, so wrinkles tilt every surface the same way.
       Vec3 sum;
       double scale = 1;
-      for (int i = 0; i < 10; ++i, scale *= 0.5)
-        sum += vector_noise(p * (1 / scale), q.noise_generator) * scale;
-      return sum * kWrinkles + Vec3{kWrinklesMean, kWrinklesMean, kWrinklesMean};
+      for (int i = 0; i < 10; ++i, scale *= 0.5) {
+        double d[3];
+        const double f = 1 / scale;
+        functions::internal::dnoise(p.x * f, p.y * f, p.z * f, d);
+        sum += Vec3{std::fabs(d[0]), std::fabs(d[1]), std::fabs(d[2])} * scale;
+      }
+      return sum;
     }
     case PatternKind::Ripples:
     case PatternKind::Waves: {

@@ -261,8 +261,8 @@ Spread spread(const std::string& block) {
 }  // namespace
 
 TEST(NormalFunctions, SlopesSpreadAsPovrays) {
-  // Wrinkles' field is Strale's own (vector_noise.h), calibrated so the RMS slope and mean tilt
-  // match povray's within 20% (bumps and dents are POV-Ray's own now); povray's figures from
+  // POV-Ray's own noise normals, so the spread of slopes and wrinkles' mean tilt are povray's
+  // (they were the calibration targets of an earlier stand-in); povray's figures from
   // normal_stats.py at amount 0.5 (x / z): bumps 0.142 / 0.138, wrinkles 0.200 / 0.198 with
   // means -0.185 / -0.183, ripples 0.085 / 0.098, waves 0.175 / 0.174, dents 0.040 / 0.027.
   struct Case {
@@ -272,7 +272,7 @@ TEST(NormalFunctions, SlopesSpreadAsPovrays) {
   const Case cases[] = {
       {"bumps 0.5", 0.142, 0.138, 0, 0, 0.02},
       {"dents 0.5", 0.040, 0.027, 0, 0, 0.02},
-      {"wrinkles 0.5", 0.200, 0.198, -0.185, -0.183, 0.2},
+      {"wrinkles 0.5", 0.200, 0.198, -0.185, -0.183, 0.02},
   };
   for (const Case& c : cases) {
     Spread s = spread(c.block);
@@ -432,8 +432,8 @@ TEST(MirrorRay, LayeredTexturesTakeTheSameRule) {
 
 TEST(NormalFunctions, RipplesWavesAndQuiltedAsPovray) {
   // povray's normals (normal_at.py) at a few points: the measured wave sources, frequency and
-  // phase, number_of_waves, scaling and rotation; bumps and dents on POV-Ray's vector noise
-  // (fit_noise_normals.py); quilted's cushions with their controls.
+  // phase, number_of_waves, scaling and rotation; bumps, dents and wrinkles on POV-Ray's vector
+  // noise (fit_noise_normals.py, fit_wrinkles.py); quilted's cushions with their controls.
   struct Case {
     const char* block;
     const char* settings;
@@ -473,6 +473,9 @@ TEST(NormalFunctions, RipplesWavesAndQuiltedAsPovray) {
       {"dents 0.8 scale 0.5", "", 0.3, 0.2, {-0.01254, 0.99990, 0.00634}},
       {"dents 0.8 scale 0.5", "", -1.7, 2.4, {-0.01213, 0.99913, -0.03978}},
       {"dents 0.8 scale 0.5", "", 3.1, -0.6, {-0.01138, 0.99991, -0.00681}},
+      {"wrinkles 0.5", "", 0.3, 0.2, {0.15332, 0.97398, 0.16692}},
+      {"wrinkles 0.5", "", -1.7, 2.4, {0.10631, 0.94730, 0.30220}},
+      {"wrinkles 0.5", "", 3.1, -0.6, {0.28967, 0.92426, 0.24868}},
       {"quilted 0.5", "", 0.3, 0.2, {-0.14456, 0.96544, -0.21685}},
       {"quilted 0.5", "", -1.7, 2.4, {-0.14023, 0.98763, -0.07012}},
       {"quilted 1 control0 0.3 control1 0.8 scale 0.4", "", 0.3, 0.2, {0.25817, 0.96610, 0.00001}},
