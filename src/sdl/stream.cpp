@@ -290,6 +290,31 @@ std::string Interpreter::find_include(const std::string& name, int from_file,
   return {};
 }
 
+namespace {
+
+// POV-Ray's material and design libraries, of which Strale ships designs of its own under the
+// same names (docs/includes.md): their pictures differ from POV-Ray's by design, which a scene
+// using them is told once per file.
+bool is_own_design(const std::string& path) {
+  static const char* const kDesigns[] = {
+      "textures.inc", "woods.inc", "woodmaps.inc", "stones1.inc", "stones2.inc", "stoneold.inc",
+      "skies.inc",    "stars.inc", "glass.inc",    "glass_old.inc", "golds.inc",   "metals.inc",
+      "chars.inc",    "logo.inc",  "stage1.inc"};
+  namespace fs = std::filesystem;
+  const std::string own = default_include_dir();
+  if (own.empty()) return false;
+  std::error_code ec;
+  const fs::path dir = fs::path(path).parent_path();
+  if (!fs::equivalent(dir, fs::path(own), ec)) return false;
+  const std::string file = fs::path(path).filename().string();
+  if (fs::path(file).extension() == ".map") return true;
+  for (const char* d : kDesigns)
+    if (file == d) return true;
+  return false;
+}
+
+}  // namespace
+
 void Interpreter::open_include(const Token& at, const std::string& name) {
   if (include_depth_ >= 64) fail(at, "includes nested too deeply (more than 64 levels)");
   std::string path = find_include(name, at.file);
@@ -302,6 +327,11 @@ void Interpreter::open_include(const Token& at, const std::string& name) {
     auto text = std::make_shared<std::string>();
     if (const std::string why = read_source_file(path, *text); !why.empty())
       fail(at, "cannot read include file \"" + path + "\": " + why);
+    if (is_own_design(path))
+      warn(at, std::filesystem::path(path).filename().string() +
+                   " is Strale's own design of POV-Ray's library (the same names, other "
+                   "materials), so the picture differs from POV-Ray's there; "
+                   "+L/usr/share/povray-3.7/include (POV-Ray's include folder) uses POV-Ray's");
     index = static_cast<int>(files_.size());
     SourceFile f;
     f.name = std::make_shared<const std::string>(path);
