@@ -38,7 +38,7 @@ struct Primitive {
   const shading::Material* inside_material = nullptr;
   std::vector<const shading::Material*> parts;  // part k >= 1 (mesh2 texture_list, blob textures)
   bool blends_parts = false;  // a hit shows its shape's part_weights (a blob's textured components)
-  const Interior* interior = &kVacuum;          // every object has one (POV-Ray's default: ior 1)
+  const Interior* interior = &kVacuum;  // every object has one (POV-Ray's default: ior 1)
   bool no_shadow = false, no_reflection = false, no_image = false;
   bool hollow = false;              // fog and media go on inside it
   bool no_radiosity = false;        // radiosity rays do not see it
@@ -82,8 +82,7 @@ scene::Color textured_color(const shading::Material& m, const math::Vec3& p,
                             const shading::UvSource& uv,
                             const shading::SurfaceInfo* surface = nullptr);
 inline scene::Color pigment_at(const shading::Material& m, const shapes::Hit& h,
-                               const math::Vec3& p,
-                               const shading::SurfaceInfo* surface = nullptr) {
+                               const math::Vec3& p, const shading::SurfaceInfo* surface = nullptr) {
   HitUv uv(h, p);
   return m.texture ? textured_color(m, p, uv, surface) : layer_pigment(m, p, uv, surface);
 }

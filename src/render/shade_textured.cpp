@@ -113,8 +113,8 @@ Rgb Tracer::shade_textured(const Ray& ray, const SurfacePoint& sp, int level, do
       if (refl.is_zero() || wr < bailout) continue;
       ++st.reflected;
       const Vec3 dir = mirror_direction(ray.direction, nk, sp);
-      TraceResult rr =
-          trace(Ray{p + sp.offset_normal * spawn_epsilon(p), dir}, level + 1, wr, st, RayKind::Reflected, &media);
+      TraceResult rr = trace(Ray{p + sp.offset_normal * spawn_epsilon(p), dir}, level + 1, wr, st,
+                             RayKind::Reflected, &media);
       col += refl * rr.color;
     }
 

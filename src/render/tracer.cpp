@@ -83,8 +83,7 @@ Rgb Tracer::shadow(const Vec3& p, const LightSample& s, size_t li, ThreadStats& 
   return f;
 }
 
-void Tracer::local_terms(const Vec3& to_eye, const Vec3& to_light, Rgb lc,
-                         LitLayer& layer) const {
+void Tracer::local_terms(const Vec3& to_eye, const Vec3& to_light, Rgb lc, LitLayer& layer) const {
   const scene::Finish& fin = layer.material->finish;
   const Vec3& n = layer.normal;
   double cos_nl = dot(n, to_light);
@@ -97,8 +96,8 @@ void Tracer::local_terms(const Vec3& to_eye, const Vec3& to_light, Rgb lc,
   double d = shading::diffuse_factor(fin, cos_nl);
   if (fin.irid && fin.irid->amount != 0) {
     // Thin-film interference tints the light the surface receives (diffuse and highlights).
-    lc = lc * shading::irid_factor(fin.irid->amount, layer.irid_thickness, cos_nl,
-                                   dot(n, to_eye), irid_wavelength_);
+    lc = lc * shading::irid_factor(fin.irid->amount, layer.irid_thickness, cos_nl, dot(n, to_eye),
+                                   irid_wavelength_);
   }
   if (d > 0) layer.lit.diffuse += lc * layer.pig * d;
   if (layer.material->highlights) {

@@ -10,11 +10,13 @@ namespace {
 
 using scene::PatternKind;
 
-// POV-Ray's default list colours: checker blue, green; brick white mortar, red brick; hexagon
+// POV-Ray's default list colours (measured through pigment functions): checker blue, green;
+// brick grey mortar, brick red <0.6, 0.15, 0.15>; object blue outside, green inside; hexagon
 // blue, green, red; square and triangular and cubic the same sequence, continued.
 scene::Color default_list_color(PatternKind k, int i) {
-  if (k == PatternKind::Brick) return i == 0 ? scene::Color{1, 1, 1} : scene::Color{1, 0, 0};
-  if (k == PatternKind::Object) return i == 0 ? scene::Color{0, 0, 0} : scene::Color{1, 1, 1};
+  if (k == PatternKind::Brick)
+    return i == 0 ? scene::Color{0.5, 0.5, 0.5} : scene::Color{0.6, 0.15, 0.15};
+  if (k == PatternKind::Object) return i == 0 ? scene::Color{0, 0, 1} : scene::Color{0, 1, 0};
   static const scene::Color seq[6] = {{0, 0, 1}, {0, 1, 0}, {1, 0, 0},
                                       {1, 1, 0}, {0, 1, 1}, {1, 0, 1}};
   return seq[i % 6];

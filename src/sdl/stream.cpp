@@ -297,9 +297,9 @@ namespace {
 // using them is told once per file.
 bool is_own_design(const std::string& path) {
   static const char* const kDesigns[] = {
-      "textures.inc", "woods.inc", "woodmaps.inc", "stones1.inc", "stones2.inc", "stoneold.inc",
-      "skies.inc",    "stars.inc", "glass.inc",    "glass_old.inc", "golds.inc",   "metals.inc",
-      "chars.inc",    "logo.inc",  "stage1.inc"};
+      "textures.inc", "woods.inc",  "woodmaps.inc", "stones1.inc", "stones2.inc",
+      "stoneold.inc", "skies.inc",  "stars.inc",    "glass.inc",   "glass_old.inc",
+      "golds.inc",    "metals.inc", "chars.inc",    "logo.inc",    "stage1.inc"};
   namespace fs = std::filesystem;
   const std::string own = default_include_dir();
   if (own.empty()) return false;

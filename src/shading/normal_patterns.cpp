@@ -15,7 +15,6 @@ using math::Vec3;
 using scene::PatternKind;
 constexpr double kTwoPi = 2 * std::numbers::pi;
 
-
 // A hash to [0, 1) for the wave sources and facets' cells.
 double hash01(uint64_t x) {
   x ^= x >> 33;

@@ -338,8 +338,10 @@ double apply_wave(double v, double frequency, double phase, scene::WaveType wave
 scene::Color lookup_color_map(const std::vector<scene::ColorMapEntry>& map, double v) {
   if (map.empty()) return {v, v, v};  // the default map: a grey ramp
   if (v <= map.front().value) return map.front().color;
+  // The first entry at or above v closes the span: where two entries share a value, v there
+  // takes the lower one's colour (measured: [0, 0.1 A B] [0.1, 0.2 C D] gives B at 0.1).
   for (size_t i = 1; i < map.size(); ++i) {
-    if (v < map[i].value) {
+    if (v <= map[i].value) {
       const scene::ColorMapEntry &a = map[i - 1], &b = map[i];
       double span = b.value - a.value;
       double s = span > 0 ? (v - a.value) / span : 1;
@@ -349,6 +351,47 @@ scene::Color lookup_color_map(const std::vector<scene::ColorMapEntry>& map, doub
     }
   }
   return map.back().color;
+}
+
+const std::vector<scene::ColorMapEntry>& default_color_map(scene::PatternKind k) {
+  using scene::PatternKind;
+  // Measured from povray's `function { pigment { P } }` against `function { pattern { P } }`
+  // at 1500 points each (scripts/default-map-probe.py; checked by
+  // tests/sdl_probes/default_colours.pov); a repeated value is a step.
+  auto rgb = [](double r, double g, double b) { return scene::Color{r, g, b}; };
+  static const std::vector<scene::ColorMapEntry> kNone,
+      kAgate{{0, rgb(1, 1, 1)},         {0.5, rgb(0.95, 0.75, 0.5)}, {0.5, rgb(0.9, 0.7, 0.5)},
+             {0.6, rgb(0.9, 0.7, 0.4)}, {0.6, rgb(1, 0.7, 0.4)},     {1, rgb(0.6, 0.3, 0)}},
+      kBozo{{0, rgb(1, 1, 1)},   {0.4, rgb(1, 1, 1)}, {0.4, rgb(0, 1, 0)}, {0.6, rgb(0, 1, 0)},
+            {0.6, rgb(0, 0, 1)}, {0.8, rgb(0, 0, 1)}, {0.8, rgb(1, 0, 0)}, {1, rgb(1, 0, 0)}},
+      kMarble{{0, rgb(0.9, 0.8, 0.8)},
+              {0.9, rgb(0.9, 0.08, 0.08)},
+              {0.9, rgb(0, 0, 0)},
+              {1, rgb(0, 0, 0)}},
+      kWood{{0, rgb(0.666, 0.312, 0.2)},
+            {0.6, rgb(0.666, 0.312, 0.2)},
+            {0.6, rgb(0.4, 0.1333, 0.066)},
+            {1, rgb(0.4, 0.1333, 0.066)}},
+      kRadial{{0, rgb(0, 1, 1)}, {0.333, rgb(1, 1, 0)}, {0.666, rgb(1, 0, 1)}, {1, rgb(0, 1, 1)}},
+      kMandel{{0, rgb(0, 0, 0)},     {0.001, rgb(0, 0, 0)}, {0.001, rgb(0, 1, 1)},
+              {0.012, rgb(1, 1, 0)}, {0.015, rgb(1, 0, 1)}, {0.1, rgb(0, 1, 1)},
+              {1, rgb(0, 1, 1)}};
+  switch (k) {
+    case PatternKind::Agate:
+      return kAgate;
+    case PatternKind::Bozo:
+      return kBozo;
+    case PatternKind::Marble:
+      return kMarble;
+    case PatternKind::Wood:
+      return kWood;
+    case PatternKind::Radial:
+      return kRadial;
+    case PatternKind::Mandel:
+      return kMandel;
+    default:
+      return kNone;
+  }
 }
 
 }  // namespace strale::shading

@@ -40,5 +40,8 @@ double apply_wave(double v, double frequency, double phase, scene::WaveType wave
 // POV-Ray's colour map lookup: the first entry's colour below it, the last's above, linear
 // between neighbours (all five channels), a step where two entries share a value.
 scene::Color lookup_color_map(const std::vector<scene::ColorMapEntry>& map, double v);
+// The colour map a pigment of this pattern takes when it names none: POV-Ray 3.7's own for
+// agate, bozo, marble, wood, radial and mandel (measured), else empty (the grey ramp).
+const std::vector<scene::ColorMapEntry>& default_color_map(scene::PatternKind k);
 
 }  // namespace strale::shading

@@ -117,7 +117,7 @@ void Pigment::compile_pattern(const scene::Pigment& source, const PigmentContext
       entries_.push_back(std::make_unique<Pigment>(e.pigment.get(), to_world_, context));
     }
   } else {
-    color_map_ = source.color_map;
+    color_map_ = source.color_map.empty() ? default_color_map(kind_) : source.color_map;
   }
 }
 

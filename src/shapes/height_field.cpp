@@ -51,7 +51,6 @@ Vec3 level_normal(const HeightGrid& g, int ix, int iz) {
   return {std::trunc(n.x), std::trunc(n.y), std::trunc(n.z)};
 }
 
-
 Ray nudged(const Ray& ray) {
   double scale = 1e-9 * (1 + length(ray.origin));
   return {ray.origin + Vec3(0.57, 0.13, 0.81) * scale, ray.direction};

@@ -103,9 +103,9 @@ class Shape {
                                std::vector<Hit>& out) const {
     size_t first = out.size();
     intersect_all(ray, tmin, out);
-    out.erase(std::remove_if(out.begin() + first, out.end(),
-                             [&](const Hit& h) { return !(h.t < tmax); }),
-              out.end());
+    out.erase(
+        std::remove_if(out.begin() + first, out.end(), [&](const Hit& h) { return !(h.t < tmax); }),
+        out.end());
   }
   // Solid inside test, honouring `inverse`.
   bool inside(const Vec3& p) const { return contains(p) != inverted; }

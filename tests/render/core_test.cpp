@@ -48,9 +48,10 @@ box { <-50, -0.5, -50>, <50, 0.5, 50> pigment { rgbt 1 } finish { ambient 0 diff
   Ray ray{{0, 5, 0}, {std::sin(a0), -std::cos(a0), 0}};
   // Snell: 1 sin a0 = 1.33 sin a1 = 1.5 sin a2.
   const double a1 = std::asin(std::sin(a0) / 1.33), a2 = std::asin(std::sin(a0) / 1.5);
-  const double x = 4 * std::tan(a0) + 0.5 * std::tan(a1) + 1.0 * std::tan(a2) +
-                   0.5 * std::tan(a1) + 2 * std::tan(a0);
-  EXPECT_NEAR(trace(*rs, ray).r * 20 - 10, x, 1e-4);  // each interface moves the ray by its spawn offset
+  const double x = 4 * std::tan(a0) + 0.5 * std::tan(a1) + 1.0 * std::tan(a2) + 0.5 * std::tan(a1) +
+                   2 * std::tan(a0);
+  EXPECT_NEAR(trace(*rs, ray).r * 20 - 10, x,
+              1e-4);  // each interface moves the ray by its spawn offset
   // Glass straight in vacuum would bend otherwise: the pair matters.
   const double vacuum_pair = std::asin(std::sin(a1) / 1.5);
   EXPECT_GT(std::fabs(std::tan(vacuum_pair) - std::tan(a2)), 0.05);
@@ -92,9 +93,9 @@ plane { z, -10 pigment { rgb <1, 0, 0> } finish { ambient 1 diffuse 0 } }
   EXPECT_NEAR(centre("0.1, 1 fresnel", ""), 0.27201, 5e-4);
   EXPECT_NEAR(centre("0, 1 fresnel", wide), 0.03999, 5e-4);
   EXPECT_NEAR(centre("0.1, 1 fresnel", wide), 0.236, 5e-4);
-  EXPECT_NEAR(centre("0, 1 fresnel",
-                     "sphere { 0, 3 hollow pigment { rgbt 1 } interior { ior 1.2 } }"),
-              0.01234, 5e-4);
+  EXPECT_NEAR(
+      centre("0, 1 fresnel", "sphere { 0, 3 hollow pigment { rgbt 1 } interior { ior 1.2 } }"),
+      0.01234, 5e-4);
   // Reflection without fresnel is taken inside either way.
   EXPECT_NEAR(centre("0.2", wide), centre("0.2", ""), 1e-12);
 }
@@ -189,16 +190,16 @@ light_source { <0, 4, 0> color 1 looks_like { sphere { 0, 0.5 pigment { rgb 1 }
                finish { ambient 1 diffuse 0 } } } }
 plane { y, 0 pigment { rgb 1 } finish { ambient 0 diffuse 1 } }
 )");
-  EXPECT_NEAR(trace(*rs, Ray{{0, 10, 0.01}, {0, -1, 0}}).r, 1, 1e-9);    // the body, glowing
-  EXPECT_NEAR(trace(*rs, Ray{{0.01, 3, 0}, {0, -1, 0}}).r, 1, 1e-4);     // lit beneath it
+  EXPECT_NEAR(trace(*rs, Ray{{0, 10, 0.01}, {0, -1, 0}}).r, 1, 1e-9);  // the body, glowing
+  EXPECT_NEAR(trace(*rs, Ray{{0.01, 3, 0}, {0, -1, 0}}).r, 1, 1e-4);   // lit beneath it
 }
 
 TEST(InteriorFade, AsPovRayMeasured) {
   // tests/render/pov/fade.pov: a slab of thickness d, fade_distance 1, fade_color <0.2,0.4,0.6>.
   struct Case {
     double power, d, r, g, b;
-  } cases[] = {{1, 0.5, 0.730, 0.799, 0.863},  {1, 2, 0.468, 0.597, 0.730},
-               {2, 0.5, 0.839, 0.880, 0.922},  {2, 2, 0.361, 0.521, 0.680},
+  } cases[] = {{1, 0.5, 0.730, 0.799, 0.863},    {1, 2, 0.468, 0.597, 0.730},
+               {2, 0.5, 0.839, 0.880, 0.922},    {2, 2, 0.361, 0.521, 0.680},
                {1001, 0.5, 0.672, 0.738, 0.815}, {1001, 2, 0.202, 0.301, 0.451}};
   for (const Case& c : cases) {
     render::Interior in;

@@ -181,14 +181,21 @@ TEST(ColorMap, PovRayLookupRules) {
   scene::Color c = shading::lookup_color_map(m, 0.35);
   EXPECT_NEAR(c.r, 0.5, 1e-12);
   EXPECT_NEAR(c.g, 0.5, 1e-12);
-  EXPECT_NEAR(c.f, 0.2, 1e-12);                       // filter interpolates too
-  EXPECT_EQ(shading::lookup_color_map(m, 0.5).b, 1);  // a step at a shared value
+  EXPECT_NEAR(c.f, 0.2, 1e-12);  // filter interpolates too
+  // A step at a shared value; at the value itself the lower entry's colour (measured: povray's
+  // [0, 0.1 A B] [0.1, 0.2 C D] shows B at exactly 0.1), just above it the upper's.
+  EXPECT_EQ(shading::lookup_color_map(m, 0.5).g, 1);
+  EXPECT_EQ(shading::lookup_color_map(m, std::nextafter(0.5, 1.0)).b, 1);
   c = shading::lookup_color_map(m, 0.7);
   EXPECT_NEAR(c.b, 1, 1e-12);
   EXPECT_NEAR(c.r, 0.5, 1e-12);
   EXPECT_NEAR(c.t, 0.5, 1e-12);
   // No map: POV-Ray's default grey ramp.
   EXPECT_NEAR(shading::lookup_color_map({}, 0.3).g, 0.3, 1e-12);
+  // Patterns with a default map of their own (tests/sdl_probes/default_colours.pov has more).
+  const auto& bozo = shading::default_color_map(scene::PatternKind::Bozo);
+  EXPECT_EQ(shading::lookup_color_map(bozo, 0.5).g, 1);  // green between 0.4 and 0.6
+  EXPECT_TRUE(shading::default_color_map(scene::PatternKind::Gradient).empty());
 }
 
 TEST(PatternPigment, PigmentMapAverageAndUndrawnWarnings) {

@@ -103,8 +103,8 @@ struct NormalCase {
   const char* name;
   int n;
   double (*f)(double);
-  double x, z;   // where the vertical ray meets the unit square
-  double nx, ny; // POV-Ray's normal there (nz = 0)
+  double x, z;    // where the vertical ray meets the unit square
+  double nx, ny;  // POV-Ray's normal there (nz = 0)
 };
 
 TEST(HeightField, SmoothNormalsAsPovRayMakesThem) {
