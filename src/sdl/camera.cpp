@@ -14,22 +14,32 @@ namespace {
 constexpr double kPi = 3.1415926535897932384626;
 
 // look_at keeps the lengths of direction, up and right and their handedness, and turns them so
-// direction points at the target and up leans toward the sky.
-void apply_look_at(CameraState& s, const scene::Vec3& target) {
+// direction points at the target and up leans toward the sky. False when the sky lies along
+// the view (a warning, as in POV-Ray).
+bool apply_look_at(CameraState& s, const scene::Vec3& target) {
   scene::Camera& c = s.camera;
   double dl = math::length(c.direction), ul = math::length(c.up), rl = math::length(c.right);
   double handed = math::dot(math::cross(c.up, c.direction), c.right);
   scene::Vec3 d = math::normalize(target - c.location);
   scene::Vec3 rs = math::cross(s.sky, d);
-  if (math::length(rs) == 0) {  // sky along the view: POV-Ray keeps right and up as they are
+  if (math::length(rs) == 0) {
+    // The sky along the view: POV-Ray warns and keeps the right vector written, turning up
+    // to stand square to it and the view (measured: look_at straight down with up y, right x
+    // shows +x to the right and +z up).
     c.direction = d * dl;
-    return;
+    scene::Vec3 r = c.right - d * math::dot(c.right, d);
+    if (math::length(r) == 0) return false;  // right along the view too
+    r = math::normalize(r);
+    c.right = r * rl;
+    c.up = math::normalize(math::cross(d, handed > 0 ? r : -r)) * ul;
+    return false;
   }
   scene::Vec3 r = math::normalize(rs);
   scene::Vec3 u = math::normalize(math::cross(d, r));
   c.direction = d * dl;
   c.right = r * (handed > 0 ? rl : -rl);
   c.up = u * ul;
+  return true;
 }
 
 }  // namespace
@@ -207,7 +217,10 @@ std::shared_ptr<const CameraState> Interpreter::parse_camera(const Token& kw) {
   if (s->has_look_at) {
     if (math::length(s->look_at - c.location) == 0)
       fail(look_at_token, "look_at is the camera's location");
-    apply_look_at(*s, s->look_at);
+    if (!apply_look_at(*s, s->look_at))
+      warn(look_at_token,
+           "the direction to look_at is along the sky vector; the right vector written is "
+           "kept and up is turned square to it (as POV-Ray does)");
   }
   if (angle_set && c.angle > 0 && c.kind == scene::CameraKind::Perspective) {
     double len = 0.5 * math::length(c.right) / std::tan(c.angle * kPi / 360.0);

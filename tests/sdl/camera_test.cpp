@@ -53,6 +53,21 @@ TEST(Camera, AngleUsesTheFinalRightWhateverTheOrder) {
   expect_near(a.direction, b.direction, 1e-12, "order");
 }
 
+TEST(Camera, LookAtAlongTheSkyKeepsRightAndTurnsUp) {
+  // Measured: povray warns and shows +x to the right, +z up (slopemt_dat_36.pov looks down so).
+  std::string warnings;
+  scene::Scene s = parse_string("camera { location 22*y up y right x look_at 0 }", "cam.pov",
+                                options(nullptr, &warnings));
+  const scene::Camera& c = s.camera;
+  EXPECT_NEAR(c.direction.y, -1, 1e-12);
+  EXPECT_NEAR(c.right.x, 1, 1e-12);
+  EXPECT_NEAR(c.up.z, 1, 1e-12);
+  EXPECT_NEAR(c.up.y, 0, 1e-12);
+  EXPECT_NE(warnings.find("cam.pov:1:45: warning: the direction to look_at is along the sky"),
+            std::string::npos)
+      << warnings;
+}
+
 TEST(Camera, TransformsApplyAfterLookAt) {
   scene::Camera a = camera("location <1,2,-3> rotate <10,20,30> look_at <0,0,1>");
   scene::Camera b = camera("location <1,2,-3> look_at <0,0,1> rotate <10,20,30>");
