@@ -54,6 +54,8 @@ Pigment::Pigment(const scene::Pigment* source, const math::Transform& to_world,
       entries_.push_back(std::make_unique<Pigment>(e, to_world_, context));
     }
   }
+  if (kind_ == scene::PatternKind::ImageMap || kind_ == scene::PatternKind::Checker)
+    warps_ = PatternWarps(*source, true);  // turbulence and warps move these patterns too
   if (kind_ == scene::PatternKind::ImageMap && source->image) {
     image_map_ = source->image;
     image_ = ImageTexture::load(*image_map_, context.working_gamma);
@@ -151,10 +153,16 @@ scene::Color Pigment::eval(const Vec3& point, const Vec2& uv) const {
   if (kind_ == scene::PatternKind::Solid) return color_;
   const Vec3 at = uv_root_ ? Vec3{uv.x, uv.y, 0} : point;
   Vec3 p = identity_ ? at : to_world_.inverse_point(at);
-  if (!warps_.empty()) p = warps_.apply(p);
+  Vec3 moved = at;  // where entries (list colours, map pigments) are asked
+  if (!warps_.empty()) {
+    // Warps and turbulence move the entries too (measured: a repeat warp or turbulence on a
+    // pigment_map or average repeats or stirs its pigments).
+    p = warps_.apply(p);
+    moved = identity_ ? p : to_world_.point(p);
+  }
   switch (kind_) {
     case scene::PatternKind::Checker:
-      return entries_[checker_value(p)]->eval(at, uv);
+      return entries_[checker_value(p)]->eval(moved, uv);
     case scene::PatternKind::ImageMap: {
       double u, v;
       if (!image_map_coordinates(*image_map_, p, u, v)) return {0, 0, 0, 0, 1};
@@ -164,16 +172,16 @@ scene::Color Pigment::eval(const Vec3& point, const Vec2& uv) const {
       return c;
     }
     case scene::PatternKind::Object:
-      return entries_[inside_ && inside_(p) ? 1 : 0]->eval(at, uv);
+      return entries_[inside_ && inside_(p) ? 1 : 0]->eval(moved, uv);
     case scene::PatternKind::Square:
     case scene::PatternKind::Cubic:
     case scene::PatternKind::Brick:
     case scene::PatternKind::Hexagon:
     case scene::PatternKind::Triangular:
       return entries_.empty() ? color_
-                              : entries_[list_pattern_index(kind_, p, params_)]->eval(at, uv);
+                              : entries_[list_pattern_index(kind_, p, params_)]->eval(moved, uv);
     default:
-      return eval_map(p, at, uv);
+      return eval_map(p, moved, uv);
   }
 }
 
