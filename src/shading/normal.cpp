@@ -69,7 +69,7 @@ Normal::Normal(const scene::Normal& source, const math::Transform& to_world,
   slope_map_ = source.slope_map;
   function_params_ = {source.frequency,
                       source.phase,
-                      source.noise_generator > 0 ? source.noise_generator : 2,
+                      source.noise_generator > 0 ? source.noise_generator : context.noise_generator,
                       context.number_of_waves,
                       source.params.facets_coords,
                       source.params.facets_size,
@@ -78,21 +78,11 @@ Normal::Normal(const scene::Normal& source, const math::Transform& to_world,
   if ((kind_ == PatternKind::Ripples || kind_ == PatternKind::Waves) &&
       context.number_of_waves > 10)
     warn("number_of_waves above 10 (the first 10 wave sources are drawn)");
-  if (source.turbulence.x != 0 || source.turbulence.y != 0 || source.turbulence.z != 0) {
-    scene::Warp t;
-    t.vector = source.turbulence;
-    t.lambda = source.lambda, t.omega = source.omega, t.octaves = source.octaves;
-    turbulence_.push_back(t);
-  }
-  bool other_warps = false;
-  for (const scene::Warp& w : source.warps) {
-    if (w.kind == scene::Warp::Kind::Turbulence)
-      turbulence_.push_back(w);
-    else
-      other_warps = true;
-  }
-  if (other_warps)
-    warn("normal warp other than turbulence (not drawn yet; the pattern is drawn without it)");
+  // Warps, turbulence and the noise patterns' own turbulence as in pigments (measured: marble
+  // and wood with turbulence, gradient with turbulence and a repeat warp give povray's normals).
+  warps_ = PatternWarps(source, !takes_own_turbulence(kind_));
+  noise_ = NoiseSettings::of(source, context.noise_generator);
+  if (takes_own_frequency(kind_)) frequency_ = 1, phase_ = 0;
 
   auto child = [&](const scene::Normal* e) {
     static const scene::Normal kFlat = [] {
@@ -166,16 +156,8 @@ Vec3 Normal::perturb(const Vec3& world, const Vec3& n, const Vec2& uv) const {
   return normalized_or(eval(world, n, uv), n);
 }
 
-// Turbulence moves the pattern-space point as in pigments (Pigment::turbulent).
-Vec3 Normal::turbulent(const Vec3& p) const {
-  Vec3 q = p;
-  for (const scene::Warp& w : turbulence_) {
-    double xyz[3] = {q.x, q.y, q.z}, d[3];
-    functions::internal::vturbulence(w.lambda, w.omega, w.octaves, xyz, d);
-    q = {q.x + w.vector.x * d[0], q.y + w.vector.y * d[1], q.z + w.vector.z * d[2]};
-  }
-  return q;
-}
+// Warps and turbulence move the pattern-space point as in pigments.
+Vec3 Normal::turbulent(const Vec3& p) const { return warps_.empty() ? p : warps_.apply(p); }
 
 double Normal::value(const Vec3& p) const {
   if (kind_ == PatternKind::Checker) return checker_value(p);
@@ -184,11 +166,13 @@ double Normal::value(const Vec3& p) const {
     if (!inner_) return 0;
     return grey_value(inner_->evaluate(identity_ ? p : to_world_.point(p)));
   }
+  if (is_noise_pattern(kind_)) return noise_pattern_value(kind_, params_, noise_, p);
   return pattern_value(kind_, params_, p);
 }
 
-double Normal::height(const Vec3& p) const {
-  const Vec3 q = turbulence_.empty() ? p : turbulent(p);
+double Normal::height(const Vec3& p) const { return height_unwarped(turbulent(p)); }
+
+double Normal::height_unwarped(const Vec3& q) const {
   double v = value(q);
   v = apply_wave(v, frequency_, phase_, wave_, wave_exponent_);
   return slope_map_.empty() ? v : slope_map_height(slope_map_, v);
@@ -237,23 +221,29 @@ Vec3 Normal::apply(const Vec3& n, const Vec3& perturbation) const {
 Vec3 Normal::eval(const Vec3& point, const Vec3& n, const Vec2& uv) const {
   const Vec3 at = uv_root_ ? Vec3{uv.x, uv.y, 0} : point;
   const Vec3 p = identity_ ? at : to_world_.inverse_point(at);
+  // Warps and turbulence move the entries of list patterns, maps and averages too, as in
+  // pigments (measured: a repeat warp on a normal_map repeats its bumps).
+  const Vec3 q = turbulent(p);
+  const Vec3 moved = warps_.empty() ? at : identity_ ? q : to_world_.point(q);
   switch (mode_) {
     case Mode::Flat:
       return n;
     case Mode::List:
-      return entries_[list_index(turbulent(p))]->eval(at, n, uv);
+      return entries_[list_index(q)]->eval(moved, n, uv);
     case Mode::Average: {
       Vec3 sum;
       for (size_t i = 0; i < entries_.size(); ++i)
-        sum += normalized_or(entries_[i]->eval(at, n, uv), n) * map_values_[i];
+        sum += normalized_or(entries_[i]->eval(moved, n, uv), n) * map_values_[i];
       return sum;
     }
     case Mode::Map: {
-      double v = apply_wave(value(turbulent(p)), frequency_, phase_, wave_, wave_exponent_);
-      auto at_entry = [&](size_t i) { return normalized_or(entries_[i]->eval(at, n, uv), n); };
+      double v = apply_wave(value(q), frequency_, phase_, wave_, wave_exponent_);
+      auto at_entry = [&](size_t i) {
+        return normalized_or(entries_[i]->eval(moved, n, uv), n);
+      };
       if (v <= map_values_.front()) return at_entry(0);
       for (size_t i = 1; i < entries_.size(); ++i) {
-        if (v < map_values_[i]) {
+        if (v <= map_values_[i]) {  // at a shared value the lower entry, as colour maps
           double span = map_values_[i] - map_values_[i - 1];
           double s = span > 0 ? (v - map_values_[i - 1]) / span : 1;
           return at_entry(i - 1) * (1 - s) + at_entry(i) * s;
@@ -263,15 +253,16 @@ Vec3 Normal::eval(const Vec3& point, const Vec3& n, const Vec2& uv) const {
     }
     case Mode::Function: {
       Vec3 np = identity_ ? n : normalized_or(to_world_.inverse().normal(n), n);
-      return apply(n, normal_function(kind_, turbulent(p), np, function_params_));
+      return apply(n, normal_function(kind_, q, np, function_params_));
     }
     case Mode::BumpMap:
-      return bump_map(turbulent(p), n);
+      return bump_map(q, n);
     case Mode::Slope: {
       // POV-Ray's slope method: the height at the four corners of a small tetrahedron around
-      // p, in pattern space; their weighted sum is 4/3 of the gradient times the step.
+      // the warped point, in pattern space (warps and turbulence move the point once, not each
+      // corner: measured); their weighted sum is 4/3 of the gradient times the step.
       Vec3 g;
-      for (const Vec3& d : kSlopeSamples) g += d * height(p + d * accuracy_);
+      for (const Vec3& d : kSlopeSamples) g += d * height_unwarped(q + d * accuracy_);
       return apply(n, g * (-kSlopeScale / accuracy_));
     }
   }

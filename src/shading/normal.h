@@ -8,8 +8,10 @@
 
 #include "math/matrix.h"
 #include "scene/description.h"
+#include "shading/noise_patterns.h"
 #include "shading/normal_patterns.h"
 #include "shading/pigment.h"
+#include "shading/warps.h"
 
 namespace strale::shading {
 
@@ -39,6 +41,7 @@ class Normal {
   // The pattern's height at pattern-space point p (its value after turbulence, wave and
   // slope_map): what the slope method samples.
   double height(const Vec3& p) const;
+  double height_unwarped(const Vec3& q) const;  // height() at a point warps have moved
   // Flat: no perturbation; Slope: the slope method; Function: a pattern's own normal function
   // (normal_patterns.h); List: a list pattern's entries; Map: normal_map; Average; BumpMap.
   enum class Mode { Flat, Slope, Function, List, Map, Average, BumpMap };
@@ -59,7 +62,8 @@ class Normal {
   double frequency_ = 1, phase_ = 0, wave_exponent_ = 1;
   scene::WaveType wave_ = scene::WaveType::Ramp;
   NormalFunctionParams function_params_;
-  std::vector<scene::Warp> turbulence_;
+  PatternWarps warps_;
+  NoiseSettings noise_;
   std::vector<scene::SlopeMapEntry> slope_map_;
   std::vector<double> map_values_;  // normal_map / average entries (entries_ holds them)
   std::vector<std::unique_ptr<Normal>> entries_;

@@ -219,7 +219,7 @@ scene::Color Pigment::eval_map(const Vec3& p, const Vec3& at, const Vec2& uv) co
   // pigment_map: the two entries around v, blended as colour maps blend colours.
   if (v <= map_values_.front()) return entries_.front()->eval(at, uv);
   for (size_t i = 1; i < entries_.size(); ++i) {
-    if (v < map_values_[i]) {
+    if (v <= map_values_[i]) {  // at a shared value the lower entry, as colour maps
       double span = map_values_[i] - map_values_[i - 1];
       double s = span > 0 ? (v - map_values_[i - 1]) / span : 1;
       scene::Color a = entries_[i - 1]->eval(at, uv), b = entries_[i]->eval(at, uv);

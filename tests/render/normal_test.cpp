@@ -430,6 +430,10 @@ TEST(MirrorRay, LayeredTexturesTakeTheSameRule) {
   EXPECT_NEAR(n.y, 1, 2e-3);
 }
 
+const char* const kRepeatedMap =
+    "gradient x normal_map { [0.3 bumps] [0.7 gradient y scallop_wave scale .3] } "
+    "warp { repeat x*0.7 }";
+
 TEST(NormalFunctions, RipplesWavesAndQuiltedAsPovray) {
   // povray's normals (normal_at.py) at a few points: the measured wave sources, frequency and
   // phase, number_of_waves, scaling and rotation; bumps, dents and wrinkles on POV-Ray's vector
@@ -476,6 +480,17 @@ TEST(NormalFunctions, RipplesWavesAndQuiltedAsPovray) {
       {"wrinkles 0.5", "", 0.3, 0.2, {0.15332, 0.97398, 0.16692}},
       {"wrinkles 0.5", "", -1.7, 2.4, {0.10631, 0.94730, 0.30220}},
       {"wrinkles 0.5", "", 3.1, -0.6, {0.28967, 0.92426, 0.24868}},
+      // Turbulence and warps move the point once and the slope is taken around it (a gradient
+      // keeps one slope everywhere), marble's own turbulence is the pattern's, and a map's
+      // entries are moved with it.
+      {"marble 0.5 turbulence 0.5", "", 0.3, 0.2, {0.13320, 0.98778, 0.08094}},
+      {"marble 0.5 turbulence 0.5", "", -1.7, 2.4, {0.20077, 0.97774, -0.06103}},
+      {"marble 0.5 turbulence 0.5", "", 3.1, -0.6, {0.16988, 0.97902, -0.11255}},
+      {"gradient x 0.5 turbulence 0.3", "", 0.3, 0.2, {-0.06652, 0.99779, 0.00001}},
+      {"gradient x 0.5 turbulence 0.3", "", 3.1, -0.6, {-0.06652, 0.99779, 0.00001}},
+      {kRepeatedMap, "", 0.3, 0.2, {-0.06916, 0.98681, -0.14635}},
+      {kRepeatedMap, "", -1.7, 2.4, {0.05107, 0.99668, -0.06345}},
+      {kRepeatedMap, "", 3.1, -0.6, {-0.26116, 0.95410, 0.14660}},
       {"quilted 0.5", "", 0.3, 0.2, {-0.14456, 0.96544, -0.21685}},
       {"quilted 0.5", "", -1.7, 2.4, {-0.14023, 0.98763, -0.07012}},
       {"quilted 1 control0 0.3 control1 0.8 scale 0.4", "", 0.3, 0.2, {0.25817, 0.96610, 0.00001}},

@@ -176,8 +176,7 @@ TEST(Normal, ObjectNormalIsPlacedWhereWritten) {
 }
 
 TEST(Normal, DrawnNormalsSayNothing) {
-  // The language keeps normals silently and the renderer draws them (issue 15); what it does
-  // not draw yet (here a warp other than turbulence) is named once, with its place.
+  // The language keeps normals silently and the renderer draws them (issue 15), warps too.
   auto s = parse(
       "#declare N = normal { bumps }\n#declare Unused = normal { dents }\n"
       "sphere { 0, 1 normal { N } }\nsphere { 0, 1 texture { normal { N } } translate x }\n"
@@ -185,12 +184,7 @@ TEST(Normal, DrawnNormalsSayNothing) {
   EXPECT_TRUE(s.unsupported.empty());
   std::vector<std::string> warnings;
   render::build_scene(s, [&](const std::string& w) { warnings.push_back(w); });
-  std::vector<std::string> normals;
-  for (const auto& w : warnings)
-    if (w.find("normal") != std::string::npos) normals.push_back(w);
-  ASSERT_EQ(normals.size(), 1u);
-  EXPECT_NE(normals[0].find("normal warp"), std::string::npos) << normals[0];
-  EXPECT_NE(normals[0].find("test.pov:5:15"), std::string::npos) << normals[0];
+  for (const auto& w : warnings) EXPECT_EQ(w.find("normal"), std::string::npos) << w;
 }
 
 TEST(Normal, Errors) {
