@@ -44,10 +44,7 @@ class PatternFunction : public functions::ExternalFunction {
     wave_ = s.wave.value_or(shading::default_wave(s.pattern));
     warps_ = shading::PatternWarps(s, !shading::takes_own_turbulence(s.pattern));
     noise_ = shading::NoiseSettings::of(s, noise_generator);
-    if (shading::takes_own_frequency(s.pattern))
-      frequency_ = 1, phase_ = 0;
-    else
-      frequency_ = s.frequency, phase_ = s.phase;
+    frequency_ = s.frequency, phase_ = s.phase;
     if (s.pattern == PatternKind::PigmentPattern && s.params.pigment)
       inner_ = std::make_unique<shading::Pigment>(s.params.pigment.get(), math::Transform{},
                                                   context(noise_generator));

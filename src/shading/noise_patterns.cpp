@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "functions/internal/noise.h"
+#include "shading/wave_sources.h"
 
 namespace strale::shading {
 namespace {
@@ -74,21 +75,18 @@ double crackle(const scene::PatternParams& q, const NoiseSettings& s, const Vec3
   return q.form.x * d[0] + q.form.y * d[1] + q.form.z * d[2] + q.offset;
 }
 
-// ripples and waves: ten sources (POV-Ray's default number_of_waves) at Strale's own positions in
-// the unit cube about the origin. ripples: the mean of cos 2pi (f d + phase) mapped to [0, 1];
-// waves: the same with each source's wave slowed by its own factor and weighted by 1 / factor.
+// ripples and waves (measured against povray's pattern values, 2e-5 with the five-digit
+// sources): 0.5 + k times the mean over the ten wave sources of sin(2 pi (f F r + phase)) / f,
+// r the distance to the source, F and phase the pattern's frequency and phase (which then act
+// on the value as usual too), f the source's factor for waves (1 for ripples), k 0.5 for
+// ripples and 0.2 for waves.
 double waves(bool ripples, const NoiseSettings& s, const Vec3& p) {
-  constexpr int kSources = 10;
-  double sum = 0, weights = 0;
-  for (int i = 0; i < kSources; ++i) {
-    const Vec3 c{cell_random(i, 0, 0, 11) - 0.5, cell_random(i, 0, 0, 12) - 0.5,
-                 cell_random(i, 0, 0, 13) - 0.5};
-    const double d = length(p - c);
-    const double slow = ripples ? 1 : 1 + 2 * cell_random(i, 0, 0, 14);
-    sum += std::cos(kTwoPi * (s.frequency * d / slow + s.phase)) / slow;
-    weights += 1 / slow;
+  double sum = 0;
+  for (const WaveSource& w : kWaveSources) {
+    const double f = ripples ? 1 : w.frequency;
+    sum += std::sin(kTwoPi * (f * s.frequency * length(p - w.centre) + s.phase)) / f;
   }
-  return 0.5 + 0.5 * sum / weights;
+  return 0.5 + (ripples ? 0.5 : 0.2) * sum / kMeasuredWaveSources;
 }
 
 }  // namespace

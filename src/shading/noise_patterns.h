@@ -32,8 +32,8 @@ bool is_noise_pattern(scene::PatternKind k);
 // (x + vturbulence(p).x)) and y likewise; measured).
 bool takes_own_turbulence(scene::PatternKind k);
 
-// Whether frequency and phase act inside the pattern's waves instead of on its value (ripples,
-// waves; measured: `ripples phase 0.25` is not the value plus 0.25).
+// Whether frequency and phase act inside the pattern's waves as well as on its value (ripples,
+// waves; measured).
 bool takes_own_frequency(scene::PatternKind k);
 
 // The value of a noise pattern at pattern-space point p (after warps), before the wave.

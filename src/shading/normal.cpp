@@ -82,7 +82,6 @@ Normal::Normal(const scene::Normal& source, const math::Transform& to_world,
   // and wood with turbulence, gradient with turbulence and a repeat warp give povray's normals).
   warps_ = PatternWarps(source, !takes_own_turbulence(kind_));
   noise_ = NoiseSettings::of(source, context.noise_generator);
-  if (takes_own_frequency(kind_)) frequency_ = 1, phase_ = 0;
 
   auto child = [&](const scene::Normal* e) {
     static const scene::Normal kFlat = [] {

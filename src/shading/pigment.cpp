@@ -81,8 +81,8 @@ void Pigment::compile_pattern(const scene::Pigment& source, const PigmentContext
   warps_ = PatternWarps(source, !takes_own_turbulence(kind_));
   noise_ = NoiseSettings::of(source, context.noise_generator);
   params_ = source.params;
-  frequency_ = takes_own_frequency(kind_) ? 1 : source.frequency;
-  phase_ = takes_own_frequency(kind_) ? 0 : source.phase;
+  frequency_ = source.frequency;
+  phase_ = source.phase;
   wave_ = source.wave.value_or(default_wave(kind_));
   wave_exponent_ = source.wave_exponent;
   if (kind_ == scene::PatternKind::Object) {

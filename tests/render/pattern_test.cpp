@@ -155,6 +155,30 @@ TEST(PatternValue, ClosedForms) {
   EXPECT_NEAR(shading::pattern_value(PatternKind::Wood, q, {0.3, 0.4, 9}), 0.5, 1e-12);
 }
 
+TEST(PatternValue, RipplesAndWavesAsPovray) {
+  // povray's `function { pattern { ... } }` values; the wave sources are known to five digits,
+  // so 3e-4.
+  scene::Scene s = parse(
+      "sphere { 0, 1 pigment { ripples color_map { [0 rgb 0] [1 rgb 1] } } }\n"
+      "sphere { 0, 1 pigment { ripples frequency 2 phase 0.3 color_map { [0 rgb 0] [1 rgb 1] } } }\n"
+      "sphere { 0, 1 pigment { waves color_map { [0 rgb 0] [1 rgb 1] } } }\n"
+      "sphere { 0, 1 pigment { waves frequency 0.7 phase 0.6 color_map { [0 rgb 0] [1 rgb 1] } } }\n");
+  struct Case {
+    double x, y, z, v[4];
+  };
+  const Case cases[] = {
+      {0.30, 0.20, -0.10, {0.73018, 0.81334, 0.66243, 0.85867}},
+      {-1.70, 2.40, 0.50, {0.51363, 0.08670, 0.45083, 0.04167}},
+      {3.10, -0.60, 1.20, {0.65846, 0.98174, 0.35607, 0.94810}},
+      {-2.20, -1.30, -2.80, {0.54339, 0.88237, 0.35112, 0.05500}},
+  };
+  for (size_t k = 0; k < 4; ++k) {
+    shading::Pigment g(&pigment_of(s, k), math::Transform{}, {});
+    for (const Case& c : cases)
+      EXPECT_NEAR(g.evaluate({c.x, c.y, c.z}).r, c.v[k], 3e-4) << k << " at " << c.x;
+  }
+}
+
 TEST(PatternValue, WavesFrequencyAndPhase) {
   using W = scene::WaveType;
   EXPECT_NEAR(shading::apply_wave(0.2, 1, 0, W::Sine, 1), 0.5 + 0.5 * std::sin(0.4 * kPi), 1e-12);
