@@ -46,7 +46,13 @@ std::optional<std::string> read_png_source(const std::string& path, SourceImage&
   }
   png_init_io(png, f.get());
   png_read_info(png, info);
-  png_set_expand(png);  // palette -> RGB(A), grey below 8 bits -> 8, tRNS -> alpha
+  // A palette file is read as its indices (POV-Ray's material_map and height_field take the
+  // index) and its colours are looked up here; anything else is expanded by libpng.
+  const bool palette = png_get_color_type(png, info) == PNG_COLOR_TYPE_PALETTE;
+  if (palette)
+    png_set_packing(png);  // 1, 2 and 4-bit indices one to a byte
+  else
+    png_set_expand(png);  // grey below 8 bits -> 8, tRNS -> alpha
   if (png_get_bit_depth(png, info) == 16) png_set_swap(png);  // host order on little-endian
   png_read_update_info(png, info);
   img.width = int(png_get_image_width(png, info));
@@ -70,6 +76,23 @@ std::optional<std::string> read_png_source(const std::string& path, SourceImage&
   for (int y = 0; y < img.height; ++y) rows[std::size_t(y)] = img.data.data() + stride * y;
   png_read_image(png, rows.data());
   png_read_end(png, nullptr);
+  if (palette) {
+    png_colorp colours = nullptr;
+    int count = 0;
+    png_get_PLTE(png, info, &colours, &count);
+    png_bytep alpha = nullptr;
+    int alphas = 0;
+    png_get_tRNS(png, info, &alpha, &alphas, nullptr);
+    img.palette_index = std::move(img.data);
+    img.channels = alphas > 0 ? 4 : 3;
+    img.data.assign(img.palette_index.size() * std::size_t(img.channels), 0);
+    for (std::size_t i = 0; i < img.palette_index.size(); ++i) {
+      const int k = img.palette_index[i];
+      std::uint8_t* px = img.data.data() + i * std::size_t(img.channels);
+      if (k < count) px[0] = colours[k].red, px[1] = colours[k].green, px[2] = colours[k].blue;
+      if (img.channels == 4) px[3] = k < alphas ? alpha[k] : 255;
+    }
+  }
   png_destroy_read_struct(&png, &info, nullptr);
   out = std::move(img);
   return std::nullopt;

@@ -551,7 +551,7 @@ class Builder {
               "the " + std::to_string(img.width) + "x" + std::to_string(img.height) +
                   " height field of \"" + h.file + "\"");
       const bool colour = img.channels >= 3;
-      const bool indexed = !img.palette_index.empty();  // GIF: the palette index is the height
+      const bool indexed = !img.palette_index.empty();  // GIF, palette PNG: the index is the height
       const bool red_green = h.format != "png" && h.format != "sys";
       auto byte = [&](int x, int y, int c) -> std::uint32_t {  // the sample's top 8 bits
         if (img.bits == 8) return img.sample(x, y, c);

@@ -127,8 +127,14 @@ int TextureTree::material_index(const Vec3& p, const UvSource& uv) const {
   const image::SourceImage& im = *image_;
   const int x = std::min(int(std::floor(u * im.width)), im.width - 1);
   const int y = std::min(int(std::floor((1 - v) * im.height)), im.height - 1);
-  unsigned index = im.sample(std::max(x, 0), std::max(y, 0), 0);
-  if (im.bits == 16) index >>= 8;
+  // A palette file's index, else the first channel's top byte.
+  unsigned index;
+  if (!im.palette_index.empty()) {
+    index = im.palette_index[std::size_t(std::max(y, 0)) * im.width + std::max(x, 0)];
+  } else {
+    index = im.sample(std::max(x, 0), std::max(y, 0), 0);
+    if (im.bits == 16) index >>= 8;
+  }
   return int(index % unsigned(children_.size()));
 }
 

@@ -101,6 +101,24 @@ TEST(ImageReaders, GifKeepsItsPaletteIndices) {
       EXPECT_EQ(img.palette_index[size_t(y) * W + x], reference_pixel(x, y, W, H).g / 17);
 }
 
+TEST(ImageReaders, PalettePngKeepsItsIndicesAndTransparency) {
+  // As a GIF: POV-Ray's material_map and height_field take a palette file's index.
+  ASSERT_TRUE(ti::write_palette_png(file("p.png"), W, H));
+  SourceImage img;
+  ASSERT_FALSE(read_image_source(file("p.png"), "png", img));
+  ASSERT_EQ(img.palette_index.size(), size_t(W * H));
+  expect_pixels(img, 4, 8, 1e-9, [](const ti::Rgb8& p, int c) {
+    int i = p.g / 17;
+    return c == 0   ? i * 17.0
+           : c == 1 ? 255 - i * 17.0
+           : c == 2 ? (i % 2 ? 255.0 : 0.0)
+                    : (i % 2 ? 128.0 : 255.0);
+  });
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x)
+      EXPECT_EQ(img.palette_index[size_t(y) * W + x], reference_pixel(x, y, W, H).g / 17);
+}
+
 TEST(ImageReaders, TiffAt8And16Bits) {
   for (int bits : {8, 16})
     for (bool grey : {false, true}) {

@@ -2,6 +2,7 @@
 
 #include <ImfRgbaFile.h>
 #include <gif_lib.h>
+#include <png.h>
 #include <stb_image_write.h>
 #include <tiffio.h>
 
@@ -113,6 +114,39 @@ bool write_gif(const std::string& path, int w, int h) {
   }
   GifFreeMapObject(map);
   return EGifCloseFile(gif, &err) == GIF_OK && ok;
+}
+
+bool write_palette_png(const std::string& path, int w, int h) {
+  FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) return false;
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!info || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    std::fclose(f);
+    return false;
+  }
+  png_init_io(png, f);
+  png_set_IHDR(png, info, png_uint_32(w), png_uint_32(h), 4, PNG_COLOR_TYPE_PALETTE,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_color colours[16];
+  png_byte alpha[16];
+  for (int i = 0; i < 16; ++i) {
+    colours[i] = {png_byte(i * 17), png_byte(255 - i * 17), png_byte(i % 2 ? 255 : 0)};
+    alpha[i] = png_byte(i % 2 ? 128 : 255);
+  }
+  png_set_PLTE(png, info, colours, 16);
+  png_set_tRNS(png, info, alpha, 16, nullptr);
+  png_write_info(png, info);
+  png_set_packing(png);
+  std::vector<png_byte> row(static_cast<std::size_t>(w));
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) row[std::size_t(x)] = png_byte(reference_pixel(x, y, w, h).g / 17);
+    png_write_row(png, row.data());
+  }
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return std::fclose(f) == 0;
 }
 
 bool write_tiff(const std::string& path, int w, int h, int bits, bool grey) {

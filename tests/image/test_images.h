@@ -17,6 +17,8 @@ bool write_ppm(const std::string& path, int w, int h, bool ascii, bool grey, int
 bool write_jpeg(const std::string& path, int w, int h, bool grey);
 bool write_tga(const std::string& path, int w, int h, bool rle);
 bool write_gif(const std::string& path, int w, int h);  // palette: index = pixel's 16 grey steps
+// The same palette and indices as a 4-bit palette PNG, the odd entries half transparent (tRNS).
+bool write_palette_png(const std::string& path, int w, int h);
 bool write_tiff(const std::string& path, int w, int h, int bits, bool grey);
 bool write_exr(const std::string& path, int w, int h, float scale);  // linear, times scale
 bool write_hdr(const std::string& path, int w, int h, float scale);
