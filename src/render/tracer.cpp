@@ -83,7 +83,8 @@ Rgb Tracer::shadow(const Vec3& p, const LightSample& s, size_t li, ThreadStats& 
   return f;
 }
 
-void Tracer::local_terms(const Vec3& to_eye, const Vec3& to_light, Rgb lc, LitLayer& layer) const {
+void Tracer::local_terms(const Vec3& to_eye, const Vec3& to_light, Rgb lc, LitLayer& layer,
+                         bool highlights) const {
   const scene::Finish& fin = layer.material->finish;
   const Vec3& n = layer.normal;
   double cos_nl = dot(n, to_light);
@@ -100,7 +101,7 @@ void Tracer::local_terms(const Vec3& to_eye, const Vec3& to_light, Rgb lc, LitLa
                                    irid_wavelength_);
   }
   if (d > 0) layer.lit.diffuse += lc * layer.pig * d;
-  if (layer.material->highlights) {
+  if (highlights && layer.material->highlights) {
     Vec3 refl_dir = -to_eye + n * (2 * dot(to_eye, n));
     double h = shading::phong_factor(fin, refl_dir, to_light) +
                shading::specular_factor(fin, n, to_eye, to_light);
@@ -122,8 +123,10 @@ void Tracer::direct_light(const Ray& ray, const SurfacePoint& sp, LitLayer* laye
         return true;
     return false;
   };
-  auto add = [&](const Vec3& to_light, const Rgb& lc) {
-    for (int k = 0; k < n; ++k) local_terms(to_eye, to_light, lc, layers[k]);
+  // Shadowless lights give no phong or specular highlights (measured: a sphere lit by one
+  // alone shows the same picture with phong 0.8 or 0, specular likewise).
+  auto add = [&](const Vec3& to_light, const Rgb& lc, bool highlights) {
+    for (int k = 0; k < n; ++k) local_terms(to_eye, to_light, lc, layers[k], highlights);
   };
   // Jittered area-light samples vary with the point, the same on every thread (worked out for
   // the first area light only).
@@ -153,7 +156,7 @@ void Tracer::direct_light(const Ray& ray, const SurfacePoint& sp, LitLayer* laye
           if (s.color.is_zero() || !faces(s.to_light)) continue;
           Rgb through = l.shadowless() ? Rgb{1, 1, 1} : shadow(sp.p, s, i, st);
           if (through.is_zero()) continue;
-          add(s.to_light, arriving(s, through) * l.sample_weight());
+          add(s.to_light, arriving(s, through) * l.sample_weight(), !l.shadowless());
         }
       continue;
     }
@@ -164,7 +167,7 @@ void Tracer::direct_light(const Ray& ray, const SurfacePoint& sp, LitLayer* laye
                   : points       ? shadow(sp.p, c, i, st)
                                  : visibility(l, i, sp.p, key, st);
     if (through.is_zero()) continue;
-    add(c.to_light, arriving(c, through));
+    add(c.to_light, arriving(c, through), !l.shadowless());
   }
 }
 

@@ -68,9 +68,10 @@ class Tracer {
   // shade() asks it below a radiosity sample (a bounce deeper than the camera's).
   void direct_light(const math::Ray& ray, const SurfacePoint& sp, LitLayer* layers, int n,
                     const InteriorStack& media, ThreadStats& st, bool points = false);
-  // One light's terms for light colour lc arriving along to_light, added to the layer's lit.
+  // One light's terms for light colour lc arriving along to_light, added to the layer's lit
+  // (its highlights only when `highlights`: shadowless lights give none).
   void local_terms(const math::Vec3& to_eye, const math::Vec3& to_light, shading::Rgb lc,
-                   LitLayer& layer) const;
+                   LitLayer& layer, bool highlights) const;
   // shade() for layered, patterned and mapped textures (shading/texture_tree.h).
   shading::Rgb shade_textured(const math::Ray& ray, const SurfacePoint& sp, int level,
                               double weight, ThreadStats& st, double& alpha,

@@ -100,6 +100,25 @@ plane { z, -10 pigment { rgb <1, 0, 0> } finish { ambient 1 diffuse 0 } }
   EXPECT_NEAR(centre("0.2", wide), centre("0.2", ""), 1e-12);
 }
 
+TEST(Lights, ShadowlessLightsGiveNoHighlights) {
+  // Measured: a sphere lit by a shadowless light alone looks the same with phong 0.8 or 0 and
+  // with specular 0.8 or 0; its diffuse light is as any light's.
+  auto centre = [](const std::string& finish, const std::string& light) {
+    auto rs = build(R"(
+global_settings { assumed_gamma 1 }
+camera { location <0, 0, -5> look_at 0 }
+light_source { <0, 0, -5> rgb 1 )" + light + R"( }
+sphere { 0, 1.5 pigment { rgb 0.3 } finish { ambient 0 )" + finish + R"( } }
+)");
+    return trace(*rs, Ray{{0, 0, -5}, {0, 0, 1}}).r;
+  };
+  const double plain = centre("", "shadowless");
+  EXPECT_NEAR(plain, 0.3 * 0.6, 1e-9);  // diffuse 0.6, head-on
+  EXPECT_EQ(centre("phong 0.8 phong_size 10", "shadowless"), plain);
+  EXPECT_EQ(centre("specular 0.8 roughness 0.05", "shadowless"), plain);
+  EXPECT_GT(centre("phong 0.8 phong_size 10", ""), plain + 0.5);  // a light with shadows: the highlight
+}
+
 TEST(AreaLight, DiscLightPenumbraHasTheWidthOfSimilarTriangles) {
   // A disc light of radius R at height H; an opaque half-plane (x < 0) at height h, unseen by
   // the camera. On the floor the penumbra spans |x| < R h / (H - h).
