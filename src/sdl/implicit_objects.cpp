@@ -215,6 +215,7 @@ bool ImplicitParser::height_field(const Token& kw, scene::Object& o) {
       if (path.empty())
         in.fail(name_at, "height_field: cannot find the image file \"" + name + "\"");
       h.file = path;
+      in.note_own_design(name_at, path);
     }
   }
   for (;;) {

@@ -6,6 +6,7 @@
 #include <deque>
 #include <functional>
 #include <memory>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -91,6 +92,9 @@ class Interpreter {
   [[noreturn]] void fail_unclosed(const Token& open) const;
   [[noreturn]] void not_supported(const Token& t, const std::string& what) const;
   void warn(const Token& t, const std::string& msg) const;
+  // Once per file: a warning that `path` is one of Strale's own designs or data files standing
+  // in for POV-Ray's (docs/includes.md), whose pictures differ from POV-Ray's by design.
+  void note_own_design(const Token& at, const std::string& path);
   // A complete object: bounds its depth, drops it (with a warning) if its numbers are not finite.
   void finish_object(const Token& kw, scene::Object& o);
   static constexpr int kMaxObjectDepth = 20000;  // as deep as the parser's own nesting
@@ -233,6 +237,7 @@ class Interpreter {
   Interner interner_;
   std::vector<SourceFile> files_;
   std::unordered_map<std::string, int> file_cache_;  // resolved path -> files_ index
+  std::set<std::string> designs_noted_;               // note_own_design's files, warned once
   struct Scope {
     std::unordered_map<int, Value> values;
     // Macro parameters passed a bare identifier alias the caller's variable (by reference).

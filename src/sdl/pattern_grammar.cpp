@@ -331,6 +331,7 @@ bool PatternGrammar::pattern(const Token& t, scene::Pattern& p, PatternEntries& 
       std::string path = find_(name, name_at.file);
       if (path.empty()) in_.fail(name_at, "density_file: cannot find \"" + name + "\"");
       q.file = path;
+      in_.note_own_design(name_at, path);
       if (in_.accept(Kw::k_interpolate)) q.interpolate = int(in_.parse_float());
       break;
     }
@@ -595,6 +596,7 @@ std::shared_ptr<const scene::ImageMap> PatternGrammar::image(
     path = find_(name + "." + (m->format == "jpeg" ? "jpg" : m->format), name_at.file);
   if (path.empty()) in_.fail(name_at, label + ": cannot find the image file \"" + name + "\"");
   m->file = path;
+  in_.note_own_design(name_at, path);
   if (m->format.empty()) m->format = format_from_extension(path);
   if (m->format.empty())
     in_.fail(name_at, label + ": cannot tell the image type of \"" + name +

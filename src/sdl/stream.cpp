@@ -307,13 +307,28 @@ bool is_own_design(const std::string& path) {
   const fs::path dir = fs::path(path).parent_path();
   if (!fs::equivalent(dir, fs::path(own), ec)) return false;
   const std::string file = fs::path(path).filename().string();
-  if (fs::path(file).extension() == ".map") return true;
+  // Every file there but the include files of facts is Strale's own: colour-map files, the
+  // images and voxel files scenes read (test.png, plasma2.png, spiral.df3, ...).
+  if (fs::path(file).extension() != ".inc") return true;
   for (const char* d : kDesigns)
     if (file == d) return true;
   return false;
 }
 
 }  // namespace
+
+void Interpreter::note_own_design(const Token& at, const std::string& path) {
+  if (!is_own_design(path) || !designs_noted_.insert(path).second) return;
+  const std::string file = std::filesystem::path(path).filename().string();
+  const bool include = std::filesystem::path(path).extension() == ".inc";
+  warn(at, file +
+               (include ? " is Strale's own design of POV-Ray's library (the same names, other "
+                          "materials)"
+                        : " is Strale's own file under POV-Ray's name (the same size, other "
+                          "content)") +
+               ", so the picture differs from POV-Ray's there; "
+               "+L/usr/share/povray-3.7/include (POV-Ray's include folder) uses POV-Ray's");
+}
 
 void Interpreter::open_include(const Token& at, const std::string& name) {
   if (include_depth_ >= 64) fail(at, "includes nested too deeply (more than 64 levels)");
@@ -327,11 +342,7 @@ void Interpreter::open_include(const Token& at, const std::string& name) {
     auto text = std::make_shared<std::string>();
     if (const std::string why = read_source_file(path, *text); !why.empty())
       fail(at, "cannot read include file \"" + path + "\": " + why);
-    if (is_own_design(path))
-      warn(at, std::filesystem::path(path).filename().string() +
-                   " is Strale's own design of POV-Ray's library (the same names, other "
-                   "materials), so the picture differs from POV-Ray's there; "
-                   "+L/usr/share/povray-3.7/include (POV-Ray's include folder) uses POV-Ray's");
+    note_own_design(at, path);
     index = static_cast<int>(files_.size());
     SourceFile f;
     f.name = std::make_shared<const std::string>(path);

@@ -35,6 +35,16 @@ TEST(DesignIncludes, EachOwnDesignIsNamedOnce) {
   EXPECT_NE(warnings.find("+L/usr/share/povray-3.7/include"), std::string::npos) << warnings;
 }
 
+TEST(DesignIncludes, OwnDataFilesAreNamedOnce) {
+  std::string warnings;
+  parse_string(
+      "plane { y, 0 pigment { image_map { png \"test.png\" } } }\n"
+      "plane { y, 0 pigment { image_map { png \"test.png\" } } }\n",
+      "scene.pov", options(nullptr, &warnings));
+  EXPECT_EQ(count(warnings, "test.png is Strale's own file under POV-Ray's name"), 1) << warnings;
+  EXPECT_NE(warnings.find("scene.pov:1:40: warning: test.png"), std::string::npos) << warnings;
+}
+
 TEST(DesignIncludes, AFileOfTheSameNameElsewhereIsNotNamed) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / "strale_design_includes_test";
