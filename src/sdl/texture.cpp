@@ -146,12 +146,22 @@ void TextureParser::body(const Token& open, std::shared_ptr<scene::Texture>& tex
           if (patterned)
             in_.fail(t, "a patterned texture takes no " + std::string(keyword_name(t.kw())) +
                             " (write it in the textures it selects)");
-          if (t.is(Kw::k_pigment)) {
-            tex->pigment = in_.parse_pigment(t);
-          } else if (t.is(Kw::k_finish)) {
-            tex->finish = in_.parse_finish(t, tex->finish.get());
-          } else {
-            tex->normal = in_.parse_normal(t, tex->normal.get());
+          {
+            // Written after a layered texture, they change its top layer (measured: a finish
+            // { reflection 0.5 } after two layers shows the sky's 0.5 over an opaque top).
+            scene::Texture* target = tex.get();
+            if (!tex->layers.empty()) {
+              auto top = std::make_shared<scene::Texture>(*tex->layers.back());
+              tex->layers.back() = top;
+              target = top.get();
+            }
+            if (t.is(Kw::k_pigment)) {
+              target->pigment = in_.parse_pigment(t);
+            } else if (t.is(Kw::k_finish)) {
+              target->finish = in_.parse_finish(t, target->finish.get());
+            } else {
+              target->normal = in_.parse_normal(t, target->normal.get());
+            }
           }
           continue;
         case Kw::k_uv_mapping:

@@ -119,6 +119,35 @@ sphere { 0, 1.5 pigment { rgb 0.3 } finish { ambient 0 )" + finish + R"( } }
   EXPECT_GT(centre("phong 0.8 phong_size 10", ""), plain + 0.5);  // a light with shadows: the highlight
 }
 
+TEST(LayeredTextures, ModifiersAfterALayeredTextureChangeItsTopLayer) {
+  // Measured: red under a half-clear blue, seen from above under a green sky; a finish written
+  // after the layered identifier reflects the sky at 0.5 even when the top is opaque (so it
+  // is the top layer's), and a pigment replaces the top layer's.
+  auto centre = [](const std::string& top, const std::string& modifier) {
+    auto rs = build(R"(
+global_settings { assumed_gamma 1 }
+camera { location <0, 5, 0> look_at 0 }
+sky_sphere { pigment { rgb <0, 1, 0> } }
+#declare T = texture { pigment { rgb <1, 0, 0> } finish { ambient 1 diffuse 0 } }
+             texture { pigment { )" + top + R"( } finish { ambient 1 diffuse 0 } }
+plane { y, 0 texture { T )" + modifier + R"( } }
+)");
+    return trace(*rs, Ray{{0, 5, 0}, {0, -1, 0}});
+  };
+  shading::Rgb c = centre("rgbt <0, 0, 1, 0.5>", "finish { reflection 0.5 }");
+  EXPECT_NEAR(c.r, 0.5, 1e-9);
+  EXPECT_NEAR(c.g, 0.5, 1e-9);
+  EXPECT_NEAR(c.b, 0.5, 1e-9);
+  c = centre("rgbt <0, 0, 1, 0>", "finish { reflection 0.5 }");
+  EXPECT_NEAR(c.r, 0, 1e-9);
+  EXPECT_NEAR(c.g, 0.5, 1e-9);
+  EXPECT_NEAR(c.b, 1, 1e-9);
+  c = centre("rgbt <0, 0, 1, 0.5>", "pigment { rgbt <0, 1, 0, 0.5> }");
+  EXPECT_NEAR(c.r, 0.5, 1e-9);
+  EXPECT_NEAR(c.g, 0.5, 1e-9);
+  EXPECT_NEAR(c.b, 0, 1e-9);
+}
+
 TEST(AreaLight, DiscLightPenumbraHasTheWidthOfSimilarTriangles) {
   // A disc light of radius R at height H; an opaque half-plane (x < 0) at height h, unseen by
   // the camera. On the floor the penumbra spans |x| < R h / (H - h).
