@@ -14,7 +14,9 @@ namespace strale::image {
 
 namespace {
 
-void on_png_error(png_structp png, png_const_charp) { png_longjmp(png, 1); }
+void on_png_error(png_structp png, png_const_charp) {
+  png_longjmp(png, 1);
+}
 void on_png_warning(png_structp, png_const_charp) {}
 
 struct CloseFile {
@@ -28,8 +30,8 @@ struct CloseFile {
 std::optional<std::string> read_png_source(const std::string& path, SourceImage& out) {
   std::unique_ptr<FILE, CloseFile> f(std::fopen(path.c_str(), "rb"));
   if (!f) return "cannot open '" + path + "': " + std::strerror(errno);
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, on_png_error,
-                                           on_png_warning);
+  png_structp png =
+      png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, on_png_error, on_png_warning);
   if (!png) return "cannot initialise libpng";
   png_infop info = png_create_info_struct(png);
   if (!info) {

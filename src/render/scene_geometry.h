@@ -63,6 +63,9 @@ class SceneGeometry {
   std::vector<std::unique_ptr<Primitive>> primitives_;
   std::vector<const shapes::Shape*> finite_;  // in BVH slot order
   std::vector<const shapes::Shape*> unbounded_;
+  // Each object's place in the scene (finite ones by BVH slot): of two surfaces met at the
+  // same distance the one written first is seen.
+  std::vector<uint32_t> finite_rank_, unbounded_rank_;
   accel::Bvh bvh_;
 };
 

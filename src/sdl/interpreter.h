@@ -237,7 +237,7 @@ class Interpreter {
   Interner interner_;
   std::vector<SourceFile> files_;
   std::unordered_map<std::string, int> file_cache_;  // resolved path -> files_ index
-  std::set<std::string> designs_noted_;               // note_own_design's files, warned once
+  std::set<std::string> designs_noted_;              // note_own_design's files, warned once
   struct Scope {
     std::unordered_map<int, Value> values;
     // Macro parameters passed a bare identifier alias the caller's variable (by reference).

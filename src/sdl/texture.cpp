@@ -294,7 +294,7 @@ void Interpreter::skip_block(const Token& open, const std::string& what) {
 }
 
 std::shared_ptr<const scene::Finish> Interpreter::parse_finish(const Token& kw,
-                                                            const scene::Finish* base) {
+                                                               const scene::Finish* base) {
   expect_lbrace("finish");
   NestGuard guard(*this, kw);
   // Alone (#declare F = finish { }), a finish starts from #default's, as POV-Ray's does.

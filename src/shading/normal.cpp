@@ -156,7 +156,9 @@ Vec3 Normal::perturb(const Vec3& world, const Vec3& n, const Vec2& uv) const {
 }
 
 // Warps and turbulence move the pattern-space point as in pigments.
-Vec3 Normal::turbulent(const Vec3& p) const { return warps_.empty() ? p : warps_.apply(p); }
+Vec3 Normal::turbulent(const Vec3& p) const {
+  return warps_.empty() ? p : warps_.apply(p);
+}
 
 double Normal::value(const Vec3& p) const {
   if (kind_ == PatternKind::Checker) return checker_value(p);
@@ -169,7 +171,9 @@ double Normal::value(const Vec3& p) const {
   return pattern_value(kind_, params_, p);
 }
 
-double Normal::height(const Vec3& p) const { return height_unwarped(turbulent(p)); }
+double Normal::height(const Vec3& p) const {
+  return height_unwarped(turbulent(p));
+}
 
 double Normal::height_unwarped(const Vec3& q) const {
   double v = value(q);
@@ -237,9 +241,7 @@ Vec3 Normal::eval(const Vec3& point, const Vec3& n, const Vec2& uv) const {
     }
     case Mode::Map: {
       double v = apply_wave(value(q), frequency_, phase_, wave_, wave_exponent_);
-      auto at_entry = [&](size_t i) {
-        return normalized_or(entries_[i]->eval(moved, n, uv), n);
-      };
+      auto at_entry = [&](size_t i) { return normalized_or(entries_[i]->eval(moved, n, uv), n); };
       if (v <= map_values_.front()) return at_entry(0);
       for (size_t i = 1; i < entries_.size(); ++i) {
         if (v <= map_values_[i]) {  // at a shared value the lower entry, as colour maps

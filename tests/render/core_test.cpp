@@ -107,8 +107,10 @@ TEST(Lights, ShadowlessLightsGiveNoHighlights) {
     auto rs = build(R"(
 global_settings { assumed_gamma 1 }
 camera { location <0, 0, -5> look_at 0 }
-light_source { <0, 0, -5> rgb 1 )" + light + R"( }
-sphere { 0, 1.5 pigment { rgb 0.3 } finish { ambient 0 )" + finish + R"( } }
+light_source { <0, 0, -5> rgb 1 )" +
+                    light + R"( }
+sphere { 0, 1.5 pigment { rgb 0.3 } finish { ambient 0 )" +
+                    finish + R"( } }
 )");
     return trace(*rs, Ray{{0, 0, -5}, {0, 0, 1}}).r;
   };
@@ -116,7 +118,8 @@ sphere { 0, 1.5 pigment { rgb 0.3 } finish { ambient 0 )" + finish + R"( } }
   EXPECT_NEAR(plain, 0.3 * 0.6, 1e-9);  // diffuse 0.6, head-on
   EXPECT_EQ(centre("phong 0.8 phong_size 10", "shadowless"), plain);
   EXPECT_EQ(centre("specular 0.8 roughness 0.05", "shadowless"), plain);
-  EXPECT_GT(centre("phong 0.8 phong_size 10", ""), plain + 0.5);  // a light with shadows: the highlight
+  EXPECT_GT(centre("phong 0.8 phong_size 10", ""),
+            plain + 0.5);  // a light with shadows: the highlight
 }
 
 TEST(LayeredTextures, ModifiersAfterALayeredTextureChangeItsTopLayer) {
@@ -129,8 +132,10 @@ global_settings { assumed_gamma 1 }
 camera { location <0, 5, 0> look_at 0 }
 sky_sphere { pigment { rgb <0, 1, 0> } }
 #declare T = texture { pigment { rgb <1, 0, 0> } finish { ambient 1 diffuse 0 } }
-             texture { pigment { )" + top + R"( } finish { ambient 1 diffuse 0 } }
-plane { y, 0 texture { T )" + modifier + R"( } }
+             texture { pigment { )" +
+                    top + R"( } finish { ambient 1 diffuse 0 } }
+plane { y, 0 texture { T )" +
+                    modifier + R"( } }
 )");
     return trace(*rs, Ray{{0, 5, 0}, {0, -1, 0}});
   };
@@ -146,6 +151,26 @@ plane { y, 0 texture { T )" + modifier + R"( } }
   EXPECT_NEAR(c.r, 0.5, 1e-9);
   EXPECT_NEAR(c.g, 0.5, 1e-9);
   EXPECT_NEAR(c.b, 0, 1e-9);
+}
+
+TEST(SceneGeometry, OfCoincidentSurfacesTheOneWrittenFirstIsSeen) {
+  // Boxes whose tops are flush (advanced/pawns.pov's squares on its board): the first written
+  // is seen, whichever the hierarchy meets first, also among many.
+  auto seen = [](bool red_first) {
+    std::string red =
+        "box { <-1, -1, -1>, <1, 0, 1> pigment { rgb <1, 0, 0> } finish { ambient 1 diffuse 0 } "
+        "}\n";
+    std::string pine =
+        "box { <-8, -0.5, -8>, <8, 0, 8> pigment { rgb <0, 0, 1> } finish { ambient 1 diffuse 0 } "
+        "}\n";
+    std::string many;
+    for (int i = 0; i < 40; ++i) many += "sphere { <" + std::to_string(20 + i) + ", 0, 0>, 0.5 }\n";
+    auto rs = build("camera { location <0, 5, 0> look_at 0 }\n" + many +
+                    (red_first ? red + pine : pine + red));
+    return trace(*rs, Ray{{0.3, 5, 0.2}, {0, -1, 0}});
+  };
+  EXPECT_EQ(seen(true).r, 1);
+  EXPECT_EQ(seen(false).b, 1);
 }
 
 TEST(AreaLight, DiscLightPenumbraHasTheWidthOfSimilarTriangles) {

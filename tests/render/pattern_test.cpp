@@ -160,9 +160,11 @@ TEST(PatternValue, RipplesAndWavesAsPovray) {
   // so 3e-4.
   scene::Scene s = parse(
       "sphere { 0, 1 pigment { ripples color_map { [0 rgb 0] [1 rgb 1] } } }\n"
-      "sphere { 0, 1 pigment { ripples frequency 2 phase 0.3 color_map { [0 rgb 0] [1 rgb 1] } } }\n"
+      "sphere { 0, 1 pigment { ripples frequency 2 phase 0.3 color_map { [0 rgb 0] [1 rgb 1] } } "
+      "}\n"
       "sphere { 0, 1 pigment { waves color_map { [0 rgb 0] [1 rgb 1] } } }\n"
-      "sphere { 0, 1 pigment { waves frequency 0.7 phase 0.6 color_map { [0 rgb 0] [1 rgb 1] } } }\n");
+      "sphere { 0, 1 pigment { waves frequency 0.7 phase 0.6 color_map { [0 rgb 0] [1 rgb 1] } } "
+      "}\n");
   struct Case {
     double x, y, z, v[4];
   };

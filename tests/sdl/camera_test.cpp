@@ -146,7 +146,8 @@ TEST(Camera, MeshCameraKeepsItsMeshes) {
   scene::Scene sc = parse(
       "#declare M = mesh { triangle { <0,0,0>, <1,0,0>, <0,1,0> } triangle { <1,0,0>, <1,1,0>, "
       "<0,1,0> } }\n"
-      "camera { mesh_camera { 4 2 0.5 mesh { M translate x } mesh { triangle { 0, x, y } } smooth } "
+      "camera { mesh_camera { 4 2 0.5 mesh { M translate x } mesh { triangle { 0, x, y } } smooth "
+      "} "
       "location <0, 0, -0.01> }");
   const scene::Camera& c = sc.camera;
   ASSERT_EQ(c.kind, scene::CameraKind::Mesh);
@@ -163,7 +164,8 @@ TEST(Camera, MeshCameraKeepsItsMeshes) {
 }
 
 TEST(Camera, MeshCameraErrorsAsPovRay) {
-  EXPECT_NE(error_of("camera { mesh_camera { 1 0 } }").find("at least one mesh"), std::string::npos);
+  EXPECT_NE(error_of("camera { mesh_camera { 1 0 } }").find("at least one mesh"),
+            std::string::npos);
   EXPECT_NE(error_of("camera { mesh_camera { 1 7 mesh { triangle { 0, x, y } } } }")
                 .find("distribution type"),
             std::string::npos);
