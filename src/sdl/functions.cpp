@@ -377,8 +377,8 @@ bool builtin_value(Interpreter& in, const Token& t, Value& out) {
     case Kw::k_clock_delta:  // a still image has no frames to step between: 0, as POV-Ray
       out = Value::number(0);
       return true;
-    case Kw::k_clock_on:
-      out = Value::number(0);
+    case Kw::k_clock_on:  // 1 when a clock was given (measured: +K0 gives 1)
+      out = Value::number(o.clock_on ? 1 : 0);
       return true;
     case Kw::k_initial_clock:
       out = Value::number(0);

@@ -25,6 +25,7 @@ struct ParseOptions {
   std::function<void(const std::string&)>
       warning_stream;  // one "file:line:column: warning: ..." per call
   double clock = 0.0;
+  bool clock_on = false;  // a clock was given (+K, Clock=): the scene's clock_on is 1
   int image_width = 640, image_height = 480;  // for the image_width/image_height keywords
   double version = 3.7;                       // +MV / Version= default
   std::shared_ptr<GeometryQueries> geometry;  // for trace() and inside(); null: they are errors

@@ -220,3 +220,15 @@ TEST(Options, HugeRowAndColumnNumbersClampToTheImage) {
   EXPECT_EQ(r.end_row, 10);
   EXPECT_EQ(r.first_col, 1);
 }
+
+TEST(Options, AClockGivenTurnsClockOn) {
+  // Measured: povray's clock_on is 1 with +K0 and 0 without a clock.
+  Options o = parse({"scene.pov"});
+  EXPECT_FALSE(o.clock_on);
+  o = parse({"scene.pov", "+K0"});
+  EXPECT_TRUE(o.clock_on);
+  EXPECT_EQ(o.clock, 0);
+  o = parse({"scene.pov", "+K0.5"});
+  EXPECT_TRUE(o.clock_on);
+  EXPECT_EQ(o.clock, 0.5);
+}

@@ -57,3 +57,14 @@ TEST(DesignIncludes, AFileOfTheSameNameElsewhereIsNotNamed) {
   EXPECT_EQ(warnings.find("own design"), std::string::npos) << warnings;
   fs::remove_all(dir);
 }
+
+TEST(Clock, ClockOnIsOneWhenAClockIsGiven) {
+  std::string debug;
+  ParseOptions o = options(&debug);
+  parse_string("#debug concat(str(clock_on, 0, 0), \" \", str(clock, 0, 2))", "c.pov", o);
+  EXPECT_EQ(debug, "0 0.00");
+  debug.clear();
+  o.clock = 0.25, o.clock_on = true;
+  parse_string("#debug concat(str(clock_on, 0, 0), \" \", str(clock, 0, 2))", "c.pov", o);
+  EXPECT_EQ(debug, "1 0.25");
+}

@@ -178,6 +178,7 @@ int run(int argc, char** argv) {
     std::fprintf(stderr, "%s\n", text.c_str());
   };
   popt.clock = opt.clock;
+  popt.clock_on = opt.clock_on;
   popt.image_width = opt.width;
   popt.image_height = opt.height;
   popt.version = opt.version;

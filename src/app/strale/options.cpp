@@ -174,6 +174,7 @@ void apply_switch(Options& opt, const std::string& sw, const std::string& where)
     opt.version = parse_number(value_after(2), "+MV (language version)", where);
   } else if (starts("k") && !starts("kf") && !starts("ki")) {
     opt.clock = parse_number(value_after(1), "+K (clock)", where);
+    opt.clock_on = true;
   } else if (starts("q")) {
     opt.quality = parse_int(value_after(1), "+Q (quality)", where, 0, 11);
   } else if (key == "d" || (starts("d") && key.size() == 2)) {
@@ -228,7 +229,7 @@ void apply_ini_setting(Options& opt, const std::string& raw_key, const std::stri
     if (lower(value) == "srgb") opt.file_gamma.reset();  // POV-Ray's default, named
     else opt.file_gamma = num("File_Gamma");
   }
-  else if (key == "clock") opt.clock = num("Clock");
+  else if (key == "clock") opt.clock = num("Clock"), opt.clock_on = true;
   else if (key == "version") opt.version = num("Version");
   else if (key == "radiosity_file_name")
     opt.radiosity_file = value;

@@ -43,6 +43,7 @@ struct Options {
   double display_gamma = 2.2;
   std::optional<double> file_gamma;
   double clock = 0.0;
+  bool clock_on = false;  // +K or Clock= was given
   double version = 3.7;
   int quality = 9;
   // Radiosity's cache file: +RF<file> / Radiosity_File_Name (default: the scene's name with
