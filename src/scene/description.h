@@ -363,6 +363,8 @@ struct MeshCamera {
   int distribution = 0;       // POV-Ray's distribution types 0..3
   double max_distance = 0;    // 0: no limit
   bool smooth = false;        // interpolate the normals of smooth meshes
+  // Each a mesh object, or a union holding one declared mesh (shared, not copied) with the
+  // modifiers written after its name.
   std::vector<ObjectPtr> meshes;
 };
 

@@ -157,7 +157,10 @@ TEST(Camera, MeshCameraKeepsItsMeshes) {
   EXPECT_DOUBLE_EQ(c.mesh->max_distance, 0.5);
   EXPECT_TRUE(c.mesh->smooth);
   ASSERT_EQ(c.mesh->meshes.size(), 2u);
-  EXPECT_EQ(std::get<scene::Mesh>(c.mesh->meshes[0]->shape).faces.size(), 2u);
+  // A declared mesh is shared: a union holding it, with the modifiers.
+  const auto& wrap = std::get<scene::Csg>(c.mesh->meshes[0]->shape);
+  ASSERT_EQ(wrap.children.size(), 1u);
+  EXPECT_EQ(std::get<scene::Mesh>(wrap.children[0]->shape).faces.size(), 2u);
   expect_near(c.mesh->meshes[0]->transform.point({0, 0, 0}), {1, 0, 0}, 0, "translate");
   EXPECT_EQ(std::get<scene::Mesh>(c.mesh->meshes[1]->shape).faces.size(), 1u);
   EXPECT_TRUE(sc.objects.empty());  // the camera's meshes are not scene objects
