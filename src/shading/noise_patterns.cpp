@@ -125,10 +125,6 @@ bool takes_own_turbulence(PatternKind k) {
   return k == PatternKind::Marble || k == PatternKind::Wood;
 }
 
-bool takes_own_frequency(PatternKind k) {
-  return k == PatternKind::Ripples || k == PatternKind::Waves;
-}
-
 double scalar_turbulence(const Vec3& p, int octaves, double omega, double lambda, int generator) {
   if (octaves < 1) return 0;
   const double o = static_cast<float>(omega), l = static_cast<float>(lambda);

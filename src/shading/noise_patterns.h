@@ -32,9 +32,6 @@ bool is_noise_pattern(scene::PatternKind k);
 // (x + vturbulence(p).x)) and y likewise; measured).
 bool takes_own_turbulence(scene::PatternKind k);
 
-// Whether frequency and phase act inside the pattern's waves as well as on its value (ripples,
-// waves; measured).
-bool takes_own_frequency(scene::PatternKind k);
 
 // The value of a noise pattern at pattern-space point p (after warps), before the wave.
 double noise_pattern_value(scene::PatternKind k, const scene::PatternParams& q,

@@ -25,18 +25,12 @@ namespace {
 // spline"). Measured: the slopes are tangents per span, not per unit of value (a map with a span
 // of 0.5 and slopes 1 gives a straight ramp of slope 2; tests/render/normal_test.cpp).
 double slope_map_height(const std::vector<scene::SlopeMapEntry>& map, double v) {
-  if (v <= map.front().value) return map.front().height_slope.x;
-  for (size_t i = 1; i < map.size(); ++i) {
-    if (v < map[i].value) {
-      const scene::SlopeMapEntry &a = map[i - 1], &b = map[i];
-      double span = b.value - a.value;
-      if (span <= 0) return b.height_slope.x;
-      double t = (v - a.value) / span, t2 = t * t, t3 = t2 * t;
-      return (2 * t3 - 3 * t2 + 1) * a.height_slope.x + (t3 - 2 * t2 + t) * a.height_slope.y +
-             (-2 * t3 + 3 * t2) * b.height_slope.x + (t3 - t2) * b.height_slope.y;
-    }
-  }
-  return map.back().height_slope.x;
+  const MapSpan m = map_span(map.size(), v, [&](size_t i) { return map[i].value; });
+  const scene::SlopeMapEntry &a = map[m.lo], &b = map[m.hi];
+  if (m.lo == m.hi) return a.height_slope.x;
+  const double t = m.s, t2 = t * t, t3 = t2 * t;
+  return (2 * t3 - 3 * t2 + 1) * a.height_slope.x + (t3 - 2 * t2 + t) * a.height_slope.y +
+         (-2 * t3 + 3 * t2) * b.height_slope.x + (t3 - t2) * b.height_slope.y;
 }
 
 Vec3 normalized_or(const Vec3& v, const Vec3& fallback) {
@@ -242,15 +236,9 @@ Vec3 Normal::eval(const Vec3& point, const Vec3& n, const Vec2& uv) const {
     case Mode::Map: {
       double v = apply_wave(value(q), frequency_, phase_, wave_, wave_exponent_);
       auto at_entry = [&](size_t i) { return normalized_or(entries_[i]->eval(moved, n, uv), n); };
-      if (v <= map_values_.front()) return at_entry(0);
-      for (size_t i = 1; i < entries_.size(); ++i) {
-        if (v <= map_values_[i]) {  // at a shared value the lower entry, as colour maps
-          double span = map_values_[i] - map_values_[i - 1];
-          double s = span > 0 ? (v - map_values_[i - 1]) / span : 1;
-          return at_entry(i - 1) * (1 - s) + at_entry(i) * s;
-        }
-      }
-      return at_entry(entries_.size() - 1);
+      const MapSpan m = map_span(entries_.size(), v, [&](size_t i) { return map_values_[i]; });
+      if (m.lo == m.hi) return at_entry(m.lo);
+      return at_entry(m.lo) * (1 - m.s) + at_entry(m.hi) * m.s;
     }
     case Mode::Function: {
       Vec3 np = identity_ ? n : normalized_or(to_world_.inverse().normal(n), n);

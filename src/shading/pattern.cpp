@@ -337,20 +337,11 @@ double apply_wave(double v, double frequency, double phase, scene::WaveType wave
 
 scene::Color lookup_color_map(const std::vector<scene::ColorMapEntry>& map, double v) {
   if (map.empty()) return {v, v, v};  // the default map: a grey ramp
-  if (v <= map.front().value) return map.front().color;
-  // The first entry at or above v closes the span: where two entries share a value, v there
-  // takes the lower one's colour (measured: [0, 0.1 A B] [0.1, 0.2 C D] gives B at 0.1).
-  for (size_t i = 1; i < map.size(); ++i) {
-    if (v <= map[i].value) {
-      const scene::ColorMapEntry &a = map[i - 1], &b = map[i];
-      double span = b.value - a.value;
-      double s = span > 0 ? (v - a.value) / span : 1;
-      auto mix = [s](double x, double y) { return x + (y - x) * s; };
-      return {mix(a.color.r, b.color.r), mix(a.color.g, b.color.g), mix(a.color.b, b.color.b),
-              mix(a.color.f, b.color.f), mix(a.color.t, b.color.t)};
-    }
-  }
-  return map.back().color;
+  const MapSpan m = map_span(map.size(), v, [&](size_t i) { return map[i].value; });
+  const scene::Color &a = map[m.lo].color, &b = map[m.hi].color;
+  if (m.lo == m.hi) return a;
+  auto mix = [s = m.s](double x, double y) { return x + (y - x) * s; };
+  return {mix(a.r, b.r), mix(a.g, b.g), mix(a.b, b.b), mix(a.f, b.f), mix(a.t, b.t)};
 }
 
 const std::vector<scene::ColorMapEntry>& default_color_map(scene::PatternKind k) {

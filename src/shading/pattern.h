@@ -2,6 +2,7 @@
 // shapes that reshape their values, and colour-map lookup.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "math/vec.h"
@@ -37,8 +38,26 @@ scene::WaveType default_wave(scene::PatternKind k);
 // the wave shape.
 double apply_wave(double v, double frequency, double phase, scene::WaveType wave, double exponent);
 
-// POV-Ray's colour map lookup: the first entry's colour below it, the last's above, linear
-// between neighbours (all five channels), a step where two entries share a value.
+// Where v falls in a blend map (colour, pigment, normal, texture or slope map) whose n entries
+// have the ascending values value(i): blend entries lo and hi by s (lo == hi below the first
+// entry and above the last). Two entries sharing a value make a step, and v at that value
+// takes the lower one (measured: povray's [0, 0.1 A B] [0.1, 0.2 C D] gives B at 0.1).
+struct MapSpan {
+  std::size_t lo, hi;
+  double s;
+};
+template <class Value>
+MapSpan map_span(std::size_t n, double v, Value value) {
+  if (n == 0 || v <= value(0)) return {0, 0, 0};
+  for (std::size_t i = 1; i < n; ++i)
+    if (v <= value(i)) {
+      const double span = value(i) - value(i - 1);
+      return {i - 1, i, span > 0 ? (v - value(i - 1)) / span : 1};
+    }
+  return {n - 1, n - 1, 0};
+}
+
+// POV-Ray's colour map lookup (map_span), all five channels blended.
 scene::Color lookup_color_map(const std::vector<scene::ColorMapEntry>& map, double v);
 // The colour map a pigment of this pattern takes when it names none: POV-Ray 3.7's own for
 // agate, bozo, marble, wood, radial and mandel (measured), else empty (the grey ramp).

@@ -217,17 +217,12 @@ scene::Color Pigment::eval_map(const Vec3& p, const Vec3& at, const Vec2& uv) co
   double v = drawn_ ? apply_wave(raw, frequency_, phase_, wave_, wave_exponent_) : 0.5;
   if (entries_.empty()) return lookup_color_map(color_map_, v);
   // pigment_map: the two entries around v, blended as colour maps blend colours.
-  if (v <= map_values_.front()) return entries_.front()->eval(at, uv);
-  for (size_t i = 1; i < entries_.size(); ++i) {
-    if (v <= map_values_[i]) {  // at a shared value the lower entry, as colour maps
-      double span = map_values_[i] - map_values_[i - 1];
-      double s = span > 0 ? (v - map_values_[i - 1]) / span : 1;
-      scene::Color a = entries_[i - 1]->eval(at, uv), b = entries_[i]->eval(at, uv);
-      auto mix = [s](double x, double y) { return x + (y - x) * s; };
-      return {mix(a.r, b.r), mix(a.g, b.g), mix(a.b, b.b), mix(a.f, b.f), mix(a.t, b.t)};
-    }
-  }
-  return entries_.back()->eval(at, uv);
+  const MapSpan m = map_span(entries_.size(), v, [&](size_t i) { return map_values_[i]; });
+  const scene::Color a = entries_[m.lo]->eval(at, uv);
+  if (m.lo == m.hi) return a;
+  const scene::Color b = entries_[m.hi]->eval(at, uv);
+  auto mix = [s = m.s](double x, double y) { return x + (y - x) * s; };
+  return {mix(a.r, b.r), mix(a.g, b.g), mix(a.b, b.b), mix(a.f, b.f), mix(a.t, b.t)};
 }
 
 }  // namespace strale::shading

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "shading/image_map.h"
+#include "shading/pattern.h"
 
 namespace strale::shading {
 
@@ -168,20 +169,12 @@ void TextureTree::resolve(const Vec3& p, const UvSource& uv, double weight,
     }
     case Kind::Map: {
       if (children_.empty()) return;
-      // As a colour map blends colours: the first entry below its value, the last above its
-      // own, linear between neighbours, a step where two share a value.
-      const double v = color_at().r;
-      if (v <= values_.front()) return children_.front()->resolve(p, uv, weight, out);
-      for (size_t i = 1; i < children_.size(); ++i) {
-        if (v < values_[i]) {
-          const double span = values_[i] - values_[i - 1];
-          const double s = span > 0 ? (v - values_[i - 1]) / span : 1;
-          children_[i - 1]->resolve(p, uv, weight * (1 - s), out);
-          children_[i]->resolve(p, uv, weight * s, out);
-          return;
-        }
-      }
-      children_.back()->resolve(p, uv, weight, out);
+      // As a colour map blends colours (map_span).
+      const MapSpan m =
+          map_span(children_.size(), color_at().r, [&](size_t i) { return values_[i]; });
+      if (m.lo == m.hi) return children_[m.lo]->resolve(p, uv, weight, out);
+      children_[m.lo]->resolve(p, uv, weight * (1 - m.s), out);
+      children_[m.hi]->resolve(p, uv, weight * m.s, out);
       return;
     }
   }

@@ -224,6 +224,29 @@ TEST(ColorMap, PovRayLookupRules) {
   EXPECT_TRUE(shading::default_color_map(scene::PatternKind::Gradient).empty());
 }
 
+TEST(ColorMap, EveryBlendMapFindsItsSpanAlike) {
+  // One search for colour, pigment, normal, texture and slope maps (map_span).
+  const std::vector<double> values = {0.2, 0.5, 0.5, 0.9};
+  auto at = [&](double v) {
+    return shading::map_span(values.size(), v, [&](size_t i) { return values[i]; });
+  };
+  EXPECT_EQ(at(0.1).lo, 0u);
+  EXPECT_EQ(at(0.1).hi, 0u);
+  EXPECT_EQ(at(0.95).lo, 3u);
+  EXPECT_EQ(at(0.95).hi, 3u);
+  shading::MapSpan m = at(0.35);
+  EXPECT_EQ(m.lo, 0u);
+  EXPECT_EQ(m.hi, 1u);
+  EXPECT_NEAR(m.s, 0.5, 1e-12);
+  m = at(0.5);  // the shared value: the lower entry, whole
+  EXPECT_EQ(m.hi, 1u);
+  EXPECT_EQ(m.s, 1);
+  m = at(0.7);
+  EXPECT_EQ(m.lo, 2u);
+  EXPECT_EQ(m.hi, 3u);
+  EXPECT_NEAR(m.s, 0.5, 1e-12);
+}
+
 TEST(PatternPigment, PigmentMapAverageAndUndrawnWarnings) {
   scene::Scene s = parse(
       "sphere { 0, 1 pigment { gradient x pigment_map { [0 rgb <1, 0, 0>] [1 rgb <0, 0, 1>] } } }\n"
