@@ -16,6 +16,9 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests"))
+from ppm import read_ppm  # noqa: E402  (samples in [0, 1])
+
 W = 3
 PIXELS = [("centre", (1, 1), (0, 0)), ("right", (1, 2), (1 / 3, 0)), ("top", (0, 1), (0, 1 / 3))]
 
@@ -31,21 +34,8 @@ sphere {{ 0, 1e4 inverse
 """)
     subprocess.run(["povray", "+Iprobe.pov", "+Oprobe.ppm", "+FP16", "-D", f"+W{W}", f"+H{W}",
                     "File_Gamma=1.0"], cwd=work, capture_output=True, check=True)
-    data = open(os.path.join(work, "probe.ppm"), "rb").read()
-    fields, i = [], 0
-    while len(fields) < 4:  # P6, width, height, maxval, skipping comments
-        while data[i:i + 1].isspace():
-            i += 1
-        if data[i:i + 1] == b"#":
-            i = data.index(b"\n", i)
-            continue
-        j = i
-        while not data[j:j + 1].isspace():
-            j += 1
-        fields.append(data[i:j])
-        i = j
-    px = data[i + 1:]
-    return [((px[k * 6] << 8 | px[k * 6 + 1]) / 65535.0) * 2 - 1 for k in range(W * W)]
+    _, _, px = read_ppm(os.path.join(work, "probe.ppm"))
+    return [px[k * 3] * 2 - 1 for k in range(W * W)]
 
 
 def normalize(v):

@@ -87,28 +87,12 @@ TEST(ImageReaders, TargaPlainAndRunLength) {
   }
 }
 
-TEST(ImageReaders, GifKeepsItsPaletteIndices) {
-  ASSERT_TRUE(ti::write_gif(file("t.gif"), W, H));
-  SourceImage img;
-  ASSERT_FALSE(read_image_source(file("t.gif"), "gif", img));
+// The test palette (write_gif, write_palette_png): entry i is <17 i, 255 - 17 i, 255 for odd
+// i>, half transparent for odd i in the PNG; each pixel's index is its green's 16th step.
+void expect_palette(const SourceImage& img, bool alpha) {
   ASSERT_EQ(img.palette_index.size(), size_t(W * H));
-  expect_pixels(img, 3, 8, 1e-9, [](const ti::Rgb8& p, int c) {
-    int i = p.g / 17;
-    return c == 0 ? i * 17.0 : c == 1 ? 255 - i * 17.0 : (i % 2 ? 255.0 : 0.0);
-  });
-  for (int y = 0; y < H; ++y)
-    for (int x = 0; x < W; ++x)
-      EXPECT_EQ(img.palette_index[size_t(y) * W + x], reference_pixel(x, y, W, H).g / 17);
-}
-
-TEST(ImageReaders, PalettePngKeepsItsIndicesAndTransparency) {
-  // As a GIF: POV-Ray's material_map and height_field take a palette file's index.
-  ASSERT_TRUE(ti::write_palette_png(file("p.png"), W, H));
-  SourceImage img;
-  ASSERT_FALSE(read_image_source(file("p.png"), "png", img));
-  ASSERT_EQ(img.palette_index.size(), size_t(W * H));
-  expect_pixels(img, 4, 8, 1e-9, [](const ti::Rgb8& p, int c) {
-    int i = p.g / 17;
+  expect_pixels(img, alpha ? 4 : 3, 8, 1e-9, [](const ti::Rgb8& p, int c) {
+    const int i = p.g / 17;
     return c == 0   ? i * 17.0
            : c == 1 ? 255 - i * 17.0
            : c == 2 ? (i % 2 ? 255.0 : 0.0)
@@ -117,6 +101,21 @@ TEST(ImageReaders, PalettePngKeepsItsIndicesAndTransparency) {
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x)
       EXPECT_EQ(img.palette_index[size_t(y) * W + x], reference_pixel(x, y, W, H).g / 17);
+}
+
+TEST(ImageReaders, GifKeepsItsPaletteIndices) {
+  ASSERT_TRUE(ti::write_gif(file("t.gif"), W, H));
+  SourceImage img;
+  ASSERT_FALSE(read_image_source(file("t.gif"), "gif", img));
+  expect_palette(img, false);
+}
+
+TEST(ImageReaders, PalettePngKeepsItsIndicesAndTransparency) {
+  // As a GIF: POV-Ray's material_map and height_field take a palette file's index.
+  ASSERT_TRUE(ti::write_palette_png(file("p.png"), W, H));
+  SourceImage img;
+  ASSERT_FALSE(read_image_source(file("p.png"), "png", img));
+  expect_palette(img, true);
 }
 
 TEST(ImageReaders, TiffAt8And16Bits) {

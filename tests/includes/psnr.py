@@ -2,24 +2,12 @@
 """PSNR of two binary PPM images (P6, 8 bit) and the tiles that differ.
 Usage: psnr.py A.ppm B.ppm [COLUMNS]  -> "near match, PSNR x dB" when >= 50 dB."""
 import math
+import os
 import sys
 
 
-def read_ppm(path):
-    data = open(path, "rb").read()
-    fields, pos = [], 0
-    while len(fields) < 4:
-        while data[pos:pos + 1].isspace():
-            pos += 1
-        if data[pos:pos + 1] == b"#":
-            pos = data.index(b"\n", pos)
-            continue
-        end = pos
-        while not data[end:end + 1].isspace():
-            end += 1
-        fields.append(data[pos:end])
-        pos = end
-    return int(fields[1]), int(fields[2]), data[pos + 1:]
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from ppm import read_ppm  # noqa: E402  (samples in [0, 1])
 
 
 wa, ha, a = read_ppm(sys.argv[1])
@@ -34,6 +22,6 @@ for i in range(0, len(a), 3):
     if a[i:i + 3] != b[i:i + 3]:
         px, py = (i // 3) % wa, (i // 3) // wa
         tiles.add((py // 32) * cols + px // 32)
-psnr = math.inf if err == 0 else 10 * math.log10(255 ** 2 * len(a) / err)
+psnr = math.inf if err == 0 else 10 * math.log10(len(a) / err)
 label = "identical" if err == 0 else "near match" if psnr >= 50 else "mismatch"
 print(f"{label}, PSNR {psnr:.1f} dB, differing tiles (row-major index): {sorted(tiles)[:30]}")

@@ -30,35 +30,14 @@ sky_sphere {{ pigment {{ average pigment_map {{
 """
 
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from ppm import read_ppm  # noqa: E402  (the probes' one PPM reader)
+
+
 def read_ppm16(path):
-    with open(path, 'rb') as f:
-        data = f.read()
-    # header: P6, comments, width height, maxval
-    fields, pos = [], 0
-    while len(fields) < 4:
-        while data[pos:pos + 1].isspace():
-            pos += 1
-        if data[pos:pos + 1] == b'#':
-            pos = data.index(b'\n', pos) + 1
-            continue
-        end = pos
-        while not data[end:end + 1].isspace():
-            end += 1
-        fields.append(data[pos:end])
-        pos = end
-    pos += 1
-    w, h, maxval = int(fields[1]), int(fields[2]), int(fields[3])
-    step = 2 if maxval > 255 else 1
-    px = []
-    for j in range(h):
-        row = []
-        for i in range(w):
-            o = pos + (j * w + i) * 3 * step
-            c = [int.from_bytes(data[o + k * step:o + (k + 1) * step], 'big') / maxval
-                 for k in range(3)]
-            row.append(c)
-        px.append(row)
-    return px
+    """Rows (top first) of pixels [r, g, b] in [0, 1]."""
+    w, h, flat = read_ppm(path)
+    return [[flat[(j * w + i) * 3:(j * w + i) * 3 + 3] for i in range(w)] for j in range(h)]
 
 
 def normals(normal, size=2.0, pixels=64, center=(0.0, 0.0), extra='', obj='plane { y, 0'):
